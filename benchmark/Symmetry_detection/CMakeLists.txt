@@ -1,0 +1,3 @@
+add_executable(benchmark_core benchmark_core.cpp)
+sd_program(benchmark_core)
+target_link_libraries(benchmark_core PRIVATE benchmark::benchmark)

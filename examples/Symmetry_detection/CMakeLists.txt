@@ -1,0 +1,2 @@
+add_executable(lie_algebra_orbit lie_algebra_orbit.cpp)
+sd_program(lie_algebra_orbit)

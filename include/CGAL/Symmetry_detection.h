@@ -1,0 +1,17 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Umbrella header of the Symmetry_detection package.
+
+#ifndef CGAL_SYMMETRY_DETECTION_H
+#define CGAL_SYMMETRY_DETECTION_H
+
+#include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/Euler_angle_map.h>
+#include <CGAL/Symmetry_detection/adjoint.h>
+#include <CGAL/Symmetry_detection/Orbit_projection.h>
+#include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
+#include <CGAL/Symmetry_detection/Weighted_euclidean_metric.h>
+
+#endif // CGAL_SYMMETRY_DETECTION_H

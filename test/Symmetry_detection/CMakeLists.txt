@@ -1,0 +1,16 @@
+# One test executable per area (CGAL + Eigen compile slowly).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(sd_test name)
+  add_executable(${name} ${ARGN})
+  sd_program(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sd_test(test_lie_algebra test_lie_algebra.cpp)
+
+add_test(NAME consumer_project_builds_against_installed_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_SOURCE_DIR}/cmake/test_consumer.cmake)

@@ -1,0 +1,43 @@
+// Shared helpers of the tests: seeded random similarities and rigid motions.
+#ifndef CGAL_SYMMETRY_DETECTION_TEST_UTIL_H
+#define CGAL_SYMMETRY_DETECTION_TEST_UTIL_H
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <random>
+
+namespace sd_test {
+
+typedef Eigen::Matrix<double, 7, 1> Vector7;
+
+struct Random
+{
+  std::mt19937_64 gen;
+  explicit Random(unsigned seed) : gen(seed) {}
+  double uniform(double a = 0, double b = 1) { return std::uniform_real_distribution<double>(a, b)(gen); }
+  Eigen::Vector3d unit_vector()
+  {
+    std::normal_distribution<double> n;
+    Eigen::Vector3d v(n(gen), n(gen), n(gen));
+    return v.normalized();
+  }
+  Eigen::Vector3d in_ball(double r) { return unit_vector() * r * std::cbrt(uniform()); }
+  Eigen::Matrix3d rotation(double angle) { return Eigen::AngleAxisd(angle, unit_vector()).toRotationMatrix(); }
+  Eigen::Matrix3d rotation() { return rotation(uniform(0, M_PI)); }
+};
+
+inline Eigen::Matrix4d similarity(double w, const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+{
+  Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
+  a.topLeftCorner<3, 3>() = w * R;
+  a.topRightCorner<3, 1>() = w * t;
+  return a;
+}
+
+inline Eigen::Matrix4d rigid(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) { return similarity(1, R, t); }
+
+} // namespace sd_test
+
+#endif
