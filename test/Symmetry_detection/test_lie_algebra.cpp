@@ -121,8 +121,9 @@ TEST(Sim3LogMap, AngleNearPiKeepsAxis)
       const Vector3d omega = lie.log(a).head<3>();
       EXPECT_NEAR(omega.norm(), angle, 1e-9);
       EXPECT_NEAR(std::abs(omega.normalized().dot(axis)), 1., 1e-9);
-      if(eps >= 1e-9) // away from exactly pi the sign of the axis is determined
+      if(eps >= 1e-9) { // away from exactly pi the sign of the axis is determined
         EXPECT_GT(omega.dot(axis), 0.);
+      }
     }
   }
 }
@@ -446,7 +447,7 @@ TEST(OrbitDistance, ZeroOnTheSpan)
   for(int i = 0; i < 2000; ++i) {
     const int k = 1 + i % 3;
     const Basis G = random_orbit(rnd, k, /*with_scaling=*/true);
-    const Eigen::VectorXd r = Eigen::VectorXd::Random(k) * 3;
+    const Eigen::VectorXd r = rnd.coefficients(k, 3.);
     const Vector7 p = G * r;
     const SD::Orbit_projection proj = metric.orbit_distance(p, G);
     ASSERT_LE(proj.distance, 1e-18 * (1 + p.squaredNorm())) << p.transpose();
@@ -469,8 +470,8 @@ TEST(OrbitDistance, InvariantUnderChangeOfFrame)
     const bool cylinder = k == 2 && G.col(0).head<3>().norm() > 0;
     Vector7 p;
     if(i % 2 || cylinder) { // near the orbit, as RANSAC's inliers
-      p = G * Eigen::VectorXd::Random(k) * 2;
-      p.head<6>() += Eigen::Matrix<double, 6, 1>::Random() * 0.05;
+      p = G * rnd.coefficients(k, 2.);
+      p.head<6>() += rnd.coefficients(6, 0.05);
     } else {
       p << rnd.in_ball(2), rnd.in_ball(5), 0;
     }
@@ -481,10 +482,13 @@ TEST(OrbitDistance, InvariantUnderChangeOfFrame)
     // the cylinder's valley is flat along r_2 (CylinderOrbitIsDegenerate): its
     // end point, and so its value, depends on the path to about 1e-6.
     const double tolerance = cylinder ? 1e-4 : 1e-6;
-    ASSERT_NEAR(a.objective, b.objective, tolerance * (1e-6 + a.objective)) << "case " << i << " " << p.transpose();
+    // plus rounding: the moved frame has translations up to 100, so terms of
+    // size 100 |p| cancel in the residual.
+    const double rounding = 1e-11 * (1. + p.squaredNorm());
+    ASSERT_NEAR(a.objective, b.objective, tolerance * a.objective + rounding) << "case " << i << " " << p.transpose();
     // eq. 10's regulariser moves by at most beta (2X + eps|t|) eps|t|, |t| <= 100.
     const double regulariser = 2. * std::sqrt(a.distance) * metric.epsilon() * 100. + 1e-8;
-    ASSERT_NEAR(a.distance, b.distance, tolerance * a.distance + regulariser);
+    ASSERT_NEAR(a.distance, b.distance, tolerance * a.distance + regulariser + rounding);
     const double e0 = euclidean.orbit_distance(p, G).distance, e1 = euclidean.orbit_distance(ad * p, ad * G).distance;
     euclidean_changed += std::abs(e0 - e1) > 0.1 * e0;
   }
@@ -504,8 +508,8 @@ TEST(OrbitDistance, AgreesWithBruteForceMinimisation)
     Vector7 p;
     p << rnd.in_ball(2), rnd.in_ball(5), rnd.uniform(-0.2, 0.2);
     if(i % 2) { // near the orbit
-      p = G * Eigen::VectorXd::Random(k) * 2;
-      p.head<6>() += Eigen::Matrix<double, 6, 1>::Random() * 0.05;
+      p = G * rnd.coefficients(k, 2.);
+      p.head<6>() += rnd.coefficients(6, 0.05);
     }
     const SD::Orbit_projection proj = metric.orbit_distance(p, G);
     const double brute = brute_force_objective(p, G);
@@ -531,9 +535,9 @@ TEST(OrbitDistance, CylinderOrbitIsDegenerate)
     Basis G(7, 2);
     G.col(0) << axis, center.cross(axis), 0;
     G.col(1) << 0, 0, 0, axis, 0;
-    const Eigen::VectorXd r = Eigen::VectorXd::Random(2) * 2;
+    const Eigen::VectorXd r = rnd.coefficients(2, 2.);
     Vector7 p = G * r;
-    p.head<6>() += Eigen::Matrix<double, 6, 1>::Random() * 0.05;
+    p.head<6>() += rnd.coefficients(6, 0.05);
     const SD::Orbit_projection proj = metric.orbit_distance(p, G);
     const Vector3d omega_perp = p.head<3>() - p.head<3>().dot(axis) * axis;
     ASSERT_GE(proj.objective, omega_perp.squaredNorm() * (1 - 1e-9));

@@ -24,6 +24,14 @@ struct Random
     return v.normalized();
   }
   Eigen::Vector3d in_ball(double r) { return unit_vector() * r * std::cbrt(uniform()); }
+  // k coefficients uniform in [-range, range] (not Eigen's Random: it reads std::rand's global state).
+  Eigen::VectorXd coefficients(int k, double range)
+  {
+    Eigen::VectorXd r(k);
+    for(int i = 0; i < k; ++i)
+      r[i] = uniform(-range, range);
+    return r;
+  }
   Eigen::Matrix3d rotation(double angle) { return Eigen::AngleAxisd(angle, unit_vector()).toRotationMatrix(); }
   Eigen::Matrix3d rotation() { return rotation(uniform(0, M_PI)); }
 };

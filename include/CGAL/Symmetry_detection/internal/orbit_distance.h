@@ -58,7 +58,8 @@ inline Eigen::VectorXd weighted_least_squares(const Matrix7X& B, const Vector7& 
 
 // One run of the alternation: min over (t, r) of |Ad_t (p - G r)|_W^2 from
 // r = r0, alternating the two quadratic problems. The Hessian in t,
-// [omega]_x^T [omega]_x, is singular (t is free along omega), hence the SVD.
+// [omega]_x^T [omega]_x, is singular (t is free along omega): its
+// pseudo-inverse is taken; the one in r by SVD.
 // Stops when the gradient in t (the one in r vanishes after each r-step) is
 // negligible.
 inline Orbit_projection alternate_from(const Vector7& p, const Matrix7X& G, const Metric_weights& weights,
@@ -71,11 +72,13 @@ inline Orbit_projection alternate_from(const Vector7& p, const Matrix7X& G, cons
   int it = 0;
   while(it < max_iterations) {
     ++it;
-    // t-step: min_t |u_d + t x omega_d|^2 = |u_d - [omega_d]_x t|^2.
+    // t-step: min_t |u_d + t x omega_d|^2 = |u_d - [omega_d]_x t|^2. The
+    // pseudo-inverse of the skew matrix [omega]_x is -[omega]_x / |omega|^2
+    // (zero when omega = 0): the minimum-norm t, orthogonal to omega.
     const Vector7 d = p - G * r;
-    Eigen::JacobiSVD<Matrix3> svd(hat(d.head<3>()), Eigen::ComputeFullU | Eigen::ComputeFullV);
-    svd.setThreshold(1e-12);
-    t = svd.solve(Vector3(d.segment<3>(3)));
+    const Vector3 omega = d.head<3>();
+    const double n2 = omega.squaredNorm();
+    t = n2 > 1e-300 ? Vector3(Vector3(d.segment<3>(3)).cross(omega) / n2) : Vector3::Zero();
     // r-step: weighted linear least squares in the translated frame.
     r = weighted_least_squares(translate_frame(t, G), translate_frame(t, p), w);
     const Vector7 dn = p - G * r;
@@ -129,9 +132,26 @@ inline std::vector<double> real_roots(Eigen::VectorXd c)
   for(Eigen::Index i = 0; i < degree; ++i)
     companion(i, degree - 1) = -c[i] / c[degree];
   const Eigen::VectorXcd ev = companion.eigenvalues();
-  for(Eigen::Index i = 0; i < ev.size(); ++i)
-    if(std::abs(ev[i].imag()) <= 1e-7 * (1. + std::abs(ev[i].real())))
-      roots.push_back(ev[i].real());
+  for(Eigen::Index i = 0; i < ev.size(); ++i) {
+    if(std::abs(ev[i].imag()) > 1e-6 * (1. + std::abs(ev[i].real())))
+      continue;
+    // eigenvalues of clustered roots are only accurate to ~1e-8: Newton polish.
+    double x = ev[i].real();
+    for(int it = 0; it < 4; ++it) {
+      double value = 0, slope = 0;
+      for(Eigen::Index j = degree; j >= 0; --j) {
+        slope = slope * x + value;
+        value = value * x + c[j];
+      }
+      if(slope == 0.)
+        break;
+      const double step = value / slope;
+      if(!std::isfinite(step) || std::abs(step) > 1e-3 * (1. + std::abs(x)))
+        break;
+      x -= step;
+    }
+    roots.push_back(x);
+  }
   return roots;
 }
 
@@ -255,7 +275,9 @@ inline Orbit_projection alternate_orbit_projection(const Vector7& p, const Matri
                                      weighted_least_squares(G, p, w_rotation_scale)};
   Eigen::VectorXd best_r = starts[0];
   double best = std::numeric_limits<double>::infinity();
-  for(const Eigen::VectorXd& r0 : starts) {
+  const int n_starts = G.cols() == 1 ? 1 : 2; // for k = 1 the first line minimum is global
+  for(int start = 0; start < n_starts; ++start) {
+    const Eigen::VectorXd& r0 = starts[start];
     Eigen::VectorXd r = r0;
     for(Eigen::Index j = 0; j < G.cols(); ++j)
       r[j] += exact_line_minimum(p - G * r, G.col(j), weights);
