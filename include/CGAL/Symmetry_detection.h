@@ -13,5 +13,8 @@
 #include <CGAL/Symmetry_detection/Orbit_projection.h>
 #include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
 #include <CGAL/Symmetry_detection/Weighted_euclidean_metric.h>
+#include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/Sample_set.h>
+#include <CGAL/Symmetry_detection/sample_surface.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

@@ -14,3 +14,5 @@ sd_test(test_lie_algebra test_lie_algebra.cpp)
 add_test(NAME consumer_project_builds_against_installed_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -P ${CMAKE_SOURCE_DIR}/cmake/test_consumer.cmake)
+
+sd_test(test_detection test_detection.cpp)

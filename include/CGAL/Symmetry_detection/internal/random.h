@@ -1,0 +1,40 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The package's only source of randomness: a 64-bit Mersenne twister, whose
+// sequence the C++ standard fixes, read as 53-bit doubles by hand (the
+// standard distributions are implementation defined), so that one seed gives
+// one result everywhere.
+
+#ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_RANDOM_H
+#define CGAL_SYMMETRY_DETECTION_INTERNAL_RANDOM_H
+
+#include <cstdint>
+#include <random>
+
+namespace CGAL {
+namespace Symmetry_detection {
+namespace internal {
+
+class Random_generator
+{
+public:
+  explicit Random_generator(std::uint64_t seed) : m_engine(seed) {}
+  /// uniform in [0, 1)
+  double uniform() { return static_cast<double>(m_engine() >> 11) * 0x1.0p-53; }
+  /// uniform integer in [0, n), n > 0
+  std::uint64_t index(std::uint64_t n)
+  {
+    const std::uint64_t k = static_cast<std::uint64_t>(uniform() * static_cast<double>(n));
+    return k < n ? k : n - 1;
+  }
+
+private:
+  std::mt19937_64 m_engine;
+};
+
+} // namespace internal
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_INTERNAL_RANDOM_H

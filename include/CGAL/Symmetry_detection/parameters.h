@@ -1,0 +1,60 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_PARAMETERS_H
+#define CGAL_SYMMETRY_DETECTION_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+namespace CGAL {
+namespace Symmetry_detection {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal_np {
+enum umbilic_ratio_t { umbilic_ratio };
+enum number_of_neighbors_t { number_of_neighbors };
+enum flatness_threshold_t { flatness_threshold };
+} // namespace internal_np
+/// \endcond
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+Named parameters of the package. CGAL 5.5 has no hook to add names to
+`CGAL::parameters`, so the package's own names are free functions here that
+take an optional pack to extend: the parameters of CGAL itself are reached
+through it, e.g.
+`parameters::umbilic_ratio(0.8, CGAL::parameters::random_seed(7).number_of_samples(1000))`.
+The functions of `CGAL::parameters` are also available in this namespace.
+*/
+namespace parameters {
+
+using namespace CGAL::parameters;
+
+/// \cond SKIP_IN_MANUAL
+#define CGAL_SYMMETRY_DETECTION_PARAMETER(NAME)                                                        \
+  template <class T, class T2 = bool, class Tag2 = CGAL::internal_np::all_default_t,                   \
+            class Base2 = CGAL::internal_np::No_property>                                              \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t, CGAL::Named_function_parameters<T2, Tag2, Base2> > \
+  NAME(const T& value, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base =                  \
+                           CGAL::Named_function_parameters<T2, Tag2, Base2>())                         \
+  {                                                                                                    \
+    return {value, base};                                                                              \
+  }
+/// \endcond
+
+/// ratio \f$ |k_{min}| / |k_{max}| \f$ above which a sample is umbilic (pruned). Default 0.75.
+CGAL_SYMMETRY_DETECTION_PARAMETER(umbilic_ratio)
+/// number of nearest surface points used to fit the local jet at a sample. Default 32.
+CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_neighbors)
+/// samples whose largest \f$ |k| \f$ times the input's scale is below this are flat (pruned). Default 0.05.
+CGAL_SYMMETRY_DETECTION_PARAMETER(flatness_threshold)
+
+#undef CGAL_SYMMETRY_DETECTION_PARAMETER
+
+} // namespace parameters
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_PARAMETERS_H

@@ -1,0 +1,149 @@
+// Tests of the detection pipeline's stages on procedural meshes with exact
+// ground truth, their moved/rotated/scaled copies, and CGAL's data set.
+
+#include <CGAL/Symmetry_detection/sample_surface.h>
+
+#include "scenes.h"
+#include "test_util.h"
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace SD = CGAL::Symmetry_detection;
+namespace SDP = CGAL::Symmetry_detection::parameters;
+using sd_test::Mesh;
+
+namespace {
+
+std::string data_file(const std::string& name)
+{
+  const std::string path = std::string(SYMMETRY_DETECTION_DATA_DIR) + "/" + name;
+  if(!std::ifstream(path))
+    throw std::runtime_error("missing " + path + ": install libcgal-demo and re-run cmake (it extracts data.tar.gz)");
+  return path;
+}
+
+} // namespace
+
+TEST(SampleSurface, TorusCurvaturesMatchTheory)
+{
+  const double R = 2., r = 0.5;
+  const SD::Sample_set set = SD::sample_surface(sd_test::torus(R, r), SDP::random_seed(3).number_of_samples(1000));
+  ASSERT_EQ(set.drawn, 1000u);
+  ASSERT_GT(set.samples.size(), 500u);
+  EXPECT_NEAR(set.area, 4 * M_PI * M_PI * R * r, 0.01 * 4 * M_PI * M_PI * R * r);
+  double error = 0;
+  for(const SD::Sample& s : set.samples) {
+    // |k| = 1/r across the tube and cos(v) / (R + r cos v) along it; with
+    // outward normals both are negative where the surface bends away from the
+    // normal (CGAL's Monge convention, z = (k1 x^2 + k2 y^2) / 2 along n).
+    const Eigen::Vector2d xy(s.point.x(), s.point.y());
+    const double rho = xy.norm();
+    const double cos_v = (rho - R) / r;
+    const double k_tube = -1. / r, k_ring = -cos_v / (R + r * cos_v);
+    ASSERT_NEAR(s.k_max, std::max(k_tube, k_ring), 0.1 / r);
+    ASSERT_NEAR(s.k_min, std::min(k_tube, k_ring), 0.1 / r);
+    error += std::abs(s.k_min - k_tube) * r;
+    // the normal points away from the tube's core circle
+    const Eigen::Vector3d core(R * xy.x() / rho, R * xy.y() / rho, 0.);
+    EXPECT_GT(s.normal.dot((s.point - core).normalized()), 0.99);
+    EXPECT_NEAR(s.d_max.cross(s.d_min).dot(s.normal), 1., 1e-9);
+  }
+  EXPECT_LT(error / set.samples.size(), 0.02);
+}
+
+TEST(SampleSurface, SpherePrunedAsUmbilic)
+{
+  const SD::Sample_set set = SD::sample_surface(sd_test::sphere(3., 192, 96), SDP::number_of_samples(500));
+  EXPECT_EQ(set.drawn, 500u);
+  EXPECT_LT(set.samples.size(), 25u);
+  EXPECT_GT(set.pruned_umbilic, 475u);
+  EXPECT_NEAR(set.scale, 3., 0.01);
+}
+
+TEST(SampleSurface, ReproducibleAndSeedDependent)
+{
+  const Mesh m = sd_test::torus(2., 0.7);
+  const auto a = SD::sample_surface(m, SDP::random_seed(11).number_of_samples(300));
+  const auto b = SD::sample_surface<CGAL::Parallel_if_available_tag>(m, SDP::random_seed(11).number_of_samples(300));
+  const auto c = SD::sample_surface(m, SDP::random_seed(12).number_of_samples(300));
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for(std::size_t i = 0; i < a.samples.size(); ++i) {
+    ASSERT_EQ(a.samples[i].point, b.samples[i].point);
+    ASSERT_EQ(a.samples[i].k_max, b.samples[i].k_max);
+    ASSERT_EQ(a.samples[i].d_min, b.samples[i].d_min);
+  }
+  EXPECT_NE(a.samples.front().point, c.samples.front().point);
+}
+
+TEST(SampleSurface, CovariantUnderSimilarities)
+{
+  // The same seed on a moved, rotated and scaled copy gives the moved samples,
+  // curvatures divided by the scale, and the same pruning.
+  const Mesh m = sd_test::torus(2., 0.6, 120, 60);
+  const auto a = SD::sample_surface(m, SDP::random_seed(5).number_of_samples(400));
+  sd_test::Random rnd(6);
+  for(double w : {1e-3, 0.7, 1e3}) {
+    const Eigen::Matrix3d R = rnd.rotation();
+    const Eigen::Matrix4d A = sd_test::similarity(w, R, rnd.in_ball(100.));
+    const auto b = SD::sample_surface(sd_test::transformed(m, A), SDP::random_seed(5).number_of_samples(400));
+    ASSERT_EQ(a.samples.size(), b.samples.size()) << "scale " << w;
+    EXPECT_NEAR(b.scale, w * a.scale, 1e-9 * w * a.scale);
+    for(std::size_t i = 0; i < a.samples.size(); ++i) {
+      const SD::Sample &s = a.samples[i], &t = b.samples[i];
+      const Eigen::Vector3d moved = (A * s.point.homogeneous()).head<3>();
+      ASSERT_LE((t.point - moved).norm(), 1e-9 * w * (1 + 100 + a.scale));
+      ASSERT_NEAR(t.k_max * w, s.k_max, 1e-5 * std::abs(s.k_max) + 1e-6 / a.scale);
+      ASSERT_NEAR(std::abs(t.d_max.dot(R * s.d_max)), 1., 1e-5);
+      ASSERT_GT(t.normal.dot(R * s.normal), 1 - 1e-6);
+    }
+  }
+}
+
+TEST(SampleSurface, RealMeshFromCgalDataSet)
+{
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(data_file("meshes/fandisk.off"), m));
+  const auto set = SD::sample_surface(m, SDP::number_of_samples(2000));
+  EXPECT_EQ(set.drawn, 2000u);
+  EXPECT_GT(set.samples.size(), 200u); // fandisk is mostly flat, with curved parts
+  EXPECT_GT(set.pruned_flat, 200u);
+  EXPECT_EQ(set.samples.size() + set.pruned_flat + set.pruned_umbilic + set.pruned_degenerate, set.drawn);
+}
+
+TEST(SampleSurface, RejectsBadInput)
+{
+  Mesh empty;
+  EXPECT_THROW(SD::sample_surface(empty), std::invalid_argument);
+
+  Mesh quad;
+  quad.add_face(quad.add_vertex({0, 0, 0}), quad.add_vertex({1, 0, 0}), quad.add_vertex({1, 1, 0}),
+                quad.add_vertex({0, 1, 0}));
+  EXPECT_THROW(SD::sample_surface(quad), std::invalid_argument);
+
+  Mesh flat_zero;
+  flat_zero.add_face(flat_zero.add_vertex({0, 0, 0}), flat_zero.add_vertex({1, 0, 0}), flat_zero.add_vertex({2, 0, 0}));
+  EXPECT_THROW(SD::sample_surface(flat_zero), std::invalid_argument);
+
+  Mesh nan = sd_test::torus(2, 1, 12, 6);
+  nan.point(*nan.vertices().begin()) = sd_test::K::Point_3(std::nan(""), 0, 0);
+  EXPECT_THROW(SD::sample_surface(nan), std::invalid_argument);
+
+  const Mesh ok = sd_test::torus(2, 1, 12, 6);
+  EXPECT_THROW(SD::sample_surface(ok, SDP::number_of_samples(0)), std::invalid_argument);
+  EXPECT_THROW(SD::sample_surface(ok, SDP::umbilic_ratio(1.5)), std::invalid_argument);
+  EXPECT_THROW(SD::sample_surface(ok, SDP::number_of_neighbors(3)), std::invalid_argument);
+}
+
+TEST(SampleSurface, OneTriangleIsBoundedAndFlat)
+{
+  Mesh m;
+  m.add_face(m.add_vertex({0, 0, 0}), m.add_vertex({1, 0, 0}), m.add_vertex({0, 1, 0}));
+  const auto set = SD::sample_surface(m, SDP::number_of_samples(50));
+  EXPECT_EQ(set.samples.size(), 0u);
+  EXPECT_EQ(set.pruned_flat + set.pruned_degenerate, 50u);
+}
