@@ -3,37 +3,16 @@
 // 10k to 1M faces. Prints a table. Usage: benchmark_sampling [mesh.off]
 #include <CGAL/Symmetry_detection/sample_surface.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
+#include "scenes.h" // the tests' procedural meshes
+
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <string>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+using sd_test::Mesh;
 namespace SD = CGAL::Symmetry_detection;
-
-static Mesh torus(int nu, int nv)
-{
-  Mesh m;
-  std::vector<Mesh::Vertex_index> v(nu * nv);
-  for(int i = 0; i < nu; ++i)
-    for(int j = 0; j < nv; ++j) {
-      const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
-      v[i * nv + j] = m.add_vertex({(2 + 0.6 * std::cos(b)) * std::cos(a), (2 + 0.6 * std::cos(b)) * std::sin(a),
-                                    0.6 * std::sin(b)});
-    }
-  for(int i = 0; i < nu; ++i)
-    for(int j = 0; j < nv; ++j) {
-      const int i1 = (i + 1) % nu, j1 = (j + 1) % nv;
-      m.add_face(v[i * nv + j], v[i1 * nv + j], v[i1 * nv + j1]);
-      m.add_face(v[i * nv + j], v[i1 * nv + j1], v[i * nv + j1]);
-    }
-  return m;
-}
 
 template <class Tag>
 static void row(const char* name, const Mesh& m, std::size_t n)
@@ -59,6 +38,6 @@ int main(int argc, char** argv)
   for(std::size_t n : {1000, 2000, 5000, 10000})
     row<CGAL::Parallel_if_available_tag>("input (all threads)", input, n);
   for(int nu : {100, 320, 1000})
-    row<CGAL::Parallel_if_available_tag>("torus (all threads)", torus(nu, nu / 2), 5000);
+    row<CGAL::Parallel_if_available_tag>("torus (all threads)", sd_test::torus(2., 0.6, nu, nu / 2), 5000);
   return 0;
 }
