@@ -16,5 +16,6 @@
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/Sample_set.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
+#include <CGAL/Symmetry_detection/pair_samples.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

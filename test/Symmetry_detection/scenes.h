@@ -9,6 +9,9 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
+#include <utility>
+#include <vector>
 
 namespace sd_test {
 
@@ -69,6 +72,28 @@ inline Mesh sphere(double r, int nu = 96, int nv = 48)
   return m;
 }
 
+// An asymmetric blob: a unit sphere with random smooth bumps (no symmetry).
+inline Mesh blob(unsigned seed, int nu = 128, int nv = 64)
+{
+  std::mt19937_64 gen(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.1, 0.3);
+  std::vector<std::pair<Eigen::Vector3d, double> > bumps;
+  for(int k = 0; k < 20; ++k)
+    bumps.emplace_back(Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized(),
+                       uniform(gen) * (k % 2 ? 1. : -0.6));
+  Mesh m = sphere(1., nu, nv);
+  for(auto v : m.vertices()) {
+    const K::Point_3& p = m.point(v);
+    const Eigen::Vector3d x = Eigen::Vector3d(p.x(), p.y(), p.z()).normalized();
+    double r = 1.;
+    for(const auto& b : bumps)
+      r += b.second * std::exp(-(x - b.first).squaredNorm() / 0.12);
+    m.point(v) = K::Point_3(r * x.x(), r * x.y(), r * x.z());
+  }
+  return m;
+}
+
 // Applies x -> A x to every vertex (A a 4x4 similarity).
 inline Mesh transformed(const Mesh& in, const Eigen::Matrix4d& A)
 {
@@ -77,6 +102,25 @@ inline Mesh transformed(const Mesh& in, const Eigen::Matrix4d& A)
     const K::Point_3& p = m.point(v);
     const Eigen::Vector4d q = A * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.);
     m.point(v) = K::Point_3(q.x(), q.y(), q.z());
+  }
+  return m;
+}
+
+// The disjoint union of copies of `shape` placed by the given similarities.
+inline Mesh copies(const Mesh& shape, const std::vector<Eigen::Matrix4d>& placements)
+{
+  Mesh m;
+  for(const Eigen::Matrix4d& A : placements) {
+    const Mesh t = transformed(shape, A);
+    std::vector<Mesh::Vertex_index> map(t.number_of_vertices());
+    for(auto v : t.vertices())
+      map[v] = m.add_vertex(t.point(v));
+    for(auto f : t.faces()) {
+      std::vector<Mesh::Vertex_index> face;
+      for(auto v : t.vertices_around_face(t.halfedge(f)))
+        face.push_back(map[v]);
+      m.add_face(face);
+    }
   }
   return m;
 }

@@ -1,11 +1,13 @@
 // Tests of the detection pipeline's stages on procedural meshes with exact
 // ground truth, their moved/rotated/scaled copies, and CGAL's data set.
 
+#include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 
 #include "scenes.h"
 #include "test_util.h"
 
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <gtest/gtest.h>
@@ -146,4 +148,125 @@ TEST(SampleSurface, OneTriangleIsBoundedAndFlat)
   const auto set = SD::sample_surface(m, SDP::number_of_samples(50));
   EXPECT_EQ(set.samples.size(), 0u);
   EXPECT_EQ(set.pruned_flat + set.pruned_degenerate, 50u);
+}
+
+// ---- pairing ---------------------------------------------------------------
+
+namespace {
+
+// Three copies of an asymmetric blob at random rigid placements, and the
+// ground-truth symmetries T_b T_a^-1 between them.
+struct Three_copies
+{
+  std::vector<Eigen::Matrix4d> placements;
+  Mesh mesh;
+  explicit Three_copies(unsigned seed)
+  {
+    sd_test::Random rnd(seed);
+    for(int k = 0; k < 3; ++k)
+      placements.push_back(sd_test::rigid(rnd.rotation(), rnd.in_ball(6.)));
+    mesh = sd_test::copies(sd_test::blob(seed), placements);
+  }
+  std::vector<Eigen::Matrix4d> truth() const
+  {
+    return {placements[1] * placements[0].inverse(), placements[2] * placements[0].inverse(),
+            placements[2] * placements[1].inverse()};
+  }
+};
+
+// Mean distance by which `a` and `b` move the points of a unit ball about c.
+double mean_point_error(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const Eigen::Vector3d& c)
+{
+  double sum = 0;
+  for(int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p = c + Eigen::Vector3d((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1) / std::sqrt(3.);
+    sum += ((a - b) * p.homogeneous()).head<3>().norm();
+  }
+  return sum / 8;
+}
+
+} // namespace
+
+TEST(PairSamples, ProposesTheTrueSymmetriesOfThreeCopies)
+{
+  const Three_copies scene(31);
+  const auto samples = SD::sample_surface(scene.mesh, SDP::number_of_samples(2000));
+  const auto cloud = SD::pair_samples(samples, SDP::rigid_only(true));
+  ASSERT_GT(cloud.transformations.size(), 0u);
+  EXPECT_EQ(cloud.pairs_tested, cloud.rejected_signature + cloud.rejected_alignment + cloud.transformations.size());
+  for(const Eigen::Matrix4d& T : scene.truth()) {
+    int close = 0;
+    for(const SD::Transformation& t : cloud.transformations) {
+      const Eigen::Vector3d c = (scene.placements[0] * Eigen::Vector4d(0, 0, 0, 1)).head<3>();
+      const double e = std::min(mean_point_error(t.matrix, T, c), mean_point_error(t.matrix.inverse(), T, c));
+      // raw candidates are as precise as the sampling allows (partners rarely
+      // correspond exactly): 15% of a copy's radius; mean shift and extraction refine
+      close += !t.mirrored && e < 0.15;
+    }
+    EXPECT_GE(close, 10) << "true symmetry\n" << T;
+  }
+  for(const SD::Transformation& t : cloud.transformations) {
+    // each candidate maps its source sample onto its target
+    const Eigen::Vector3d q = (t.matrix * samples.samples[t.source].point.homogeneous()).head<3>();
+    ASSERT_LE((q - samples.samples[t.target].point).norm(), 1e-9 * samples.scale);
+    ASSERT_EQ((t.matrix.topLeftCorner<3, 3>().determinant() < 0), t.mirrored);
+  }
+}
+
+TEST(PairSamples, ProposesTheReflectionOfAMirrorPair)
+{
+  // A blob and its mirror image through the plane n.x = d.
+  sd_test::Random rnd(32);
+  const Eigen::Vector3d n = rnd.unit_vector();
+  const double d = 3.;
+  Eigen::Matrix4d reflection = Eigen::Matrix4d::Identity();
+  reflection.topLeftCorner<3, 3>() -= 2. * n * n.transpose();
+  reflection.topRightCorner<3, 1>() = 2. * d * n;
+  const Mesh blob = sd_test::blob(5);
+  Mesh mirrored = sd_test::transformed(blob, reflection);
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(mirrored); // keep normals outward
+  Mesh scene = blob;
+  scene.join(mirrored);
+  const auto samples = SD::sample_surface(scene, SDP::number_of_samples(2000));
+  const auto cloud = SD::pair_samples(samples, SDP::rigid_only(true));
+  int close = 0;
+  for(const SD::Transformation& t : cloud.transformations)
+    close += t.mirrored && mean_point_error(t.matrix, reflection, Eigen::Vector3d::Zero()) < 0.15;
+  EXPECT_GE(close, 10);
+}
+
+TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
+{
+  // Same seed on the moved, rotated and scaled input: the same candidates,
+  // conjugated (F T F^-1), in the same order; the direct log-vectors (in
+  // normalised coordinates) are rotated by F's rotation.
+  const Three_copies scene(33);
+  const auto a_samples = SD::sample_surface(scene.mesh, SDP::number_of_samples(600));
+  const auto a = SD::pair_samples(a_samples);
+  const auto parallel = SD::pair_samples<CGAL::Parallel_if_available_tag>(a_samples);
+  ASSERT_EQ(parallel.transformations.size(), a.transformations.size());
+  for(std::size_t k = 0; k < a.transformations.size(); ++k)
+    ASSERT_EQ(parallel.transformations[k].matrix, a.transformations[k].matrix);
+
+  sd_test::Random rnd(34);
+  for(double w : {1e-3, 2., 1e3}) {
+    const Eigen::Matrix3d R = rnd.rotation();
+    const Eigen::Matrix4d F = sd_test::similarity(w, R, rnd.in_ball(100. * 8.));
+    const auto b_samples = SD::sample_surface(sd_test::transformed(scene.mesh, F), SDP::number_of_samples(600));
+    const auto b = SD::pair_samples(b_samples);
+    ASSERT_EQ(a.transformations.size(), b.transformations.size()) << "scale " << w;
+    for(std::size_t k = 0; k < a.transformations.size(); ++k) {
+      const SD::Transformation &s = a.transformations[k], &t = b.transformations[k];
+      ASSERT_EQ(s.source, t.source);
+      ASSERT_EQ(s.target, t.target);
+      const Eigen::Matrix4d conjugated = F * s.matrix * F.inverse();
+      ASSERT_LE((conjugated - t.matrix).norm(), 1e-6 * (1 + conjugated.norm()));
+      if(!s.mirrored) {
+        Eigen::Matrix<double, 7, 1> rotated = s.log;
+        rotated.head<3>() = R * s.log.head<3>();
+        rotated.segment<3>(3) = R * s.log.segment<3>(3);
+        ASSERT_LE((rotated - t.log).norm(), 1e-6 * (1 + s.log.norm()));
+      }
+    }
+  }
 }

@@ -52,6 +52,9 @@ struct Sample_set
   /// RMS distance of the surface to its centroid: the input's length scale,
   /// invariant under rigid motions and proportional to a uniform scaling.
   double scale = 0;
+  /// a denser area-uniform sampling of the surface (the support of the jet
+  /// fits), kept to measure how well a transformation maps patches onto the surface
+  std::vector<Eigen::Vector3d> support;
 };
 
 } // namespace Symmetry_detection

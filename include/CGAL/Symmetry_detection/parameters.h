@@ -15,6 +15,12 @@ namespace internal_np {
 enum umbilic_ratio_t { umbilic_ratio };
 enum number_of_neighbors_t { number_of_neighbors };
 enum flatness_threshold_t { flatness_threshold };
+enum rigid_only_t { rigid_only };
+enum reflections_t { reflections };
+enum curvature_tolerance_t { curvature_tolerance };
+enum alignment_tolerance_t { alignment_tolerance };
+enum kernel_size_ratio_t { kernel_size_ratio };
+enum number_of_seeds_t { number_of_seeds };
 } // namespace internal_np
 /// \endcond
 
@@ -50,6 +56,19 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(umbilic_ratio)
 CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_neighbors)
 /// samples whose largest \f$ |k| \f$ times the input's scale is below this are flat (pruned). Default 0.05.
 CGAL_SYMMETRY_DETECTION_PARAMETER(flatness_threshold)
+
+/// restrict the detection to rigid motions (scale 1). Default `false` (similarities).
+CGAL_SYMMETRY_DETECTION_PARAMETER(rigid_only)
+/// also detect reflections, through a mirrored copy of the input. Default `true`.
+CGAL_SYMMETRY_DETECTION_PARAMETER(reflections)
+/// relative difference of principal curvatures accepted between two paired samples. Default 0.15.
+CGAL_SYMMETRY_DETECTION_PARAMETER(curvature_tolerance)
+/// mean distance, in support spacings, accepted between a mapped patch and the surface. Default 1.
+CGAL_SYMMETRY_DETECTION_PARAMETER(alignment_tolerance)
+/// mean-shift kernel size as a fraction of the mean distance between random transformations. Default 0.05.
+CGAL_SYMMETRY_DETECTION_PARAMETER(kernel_size_ratio)
+/// number of mean-shift seeds (all transformations when fewer). Default 2000.
+CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)
 
 #undef CGAL_SYMMETRY_DETECTION_PARAMETER
 

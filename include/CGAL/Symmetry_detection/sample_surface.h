@@ -168,10 +168,12 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   typedef Neighbor_search::Tree Tree;
   std::vector<Local_point> support;
   support.reserve(n_support);
+  result.support.reserve(n_support);
   for(std::size_t i = 0; i < n_support; ++i) {
     std::size_t face;
     const Eigen::Vector3d p = draw(face);
     support.emplace_back(p.x(), p.y(), p.z());
+    result.support.push_back(p);
   }
   Tree tree(support.begin(), support.end());
   tree.build();

@@ -1,0 +1,294 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_PAIR_SAMPLES_H
+#define CGAL_SYMMETRY_DETECTION_PAIR_SAMPLES_H
+
+#include <CGAL/Symmetry_detection/Sample_set.h>
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/internal/random.h>
+
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/for_each.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <utility>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+\brief A candidate transformation proposed by a pair of samples.
+*/
+struct Transformation
+{
+  /// the candidate symmetry acting on the input (4x4, homogeneous): it maps
+  /// sample `source` onto sample `target`. For a `mirrored` pair its 3x3 block
+  /// has a negative determinant (a reflection composed with a similarity).
+  Eigen::Matrix4d matrix;
+  /// the log-vector that votes: that of `matrix` in normalised coordinates
+  /// (centroid at the origin, unit scale), for a `mirrored` pair of the proper
+  /// similarity `mirror * matrix`.
+  Eigen::Matrix<double, 7, 1> log;
+  std::size_t source = 0; ///< index of the source sample in `Sample_set::samples`
+  std::size_t target = 0; ///< index of the target sample
+  bool mirrored = false;  ///< whether the pair went through the mirrored copy of the input
+};
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+\brief The voting cloud: the output of `pair_samples()`.
+*/
+struct Transformation_cloud
+{
+  std::vector<Transformation> transformations; ///< in a deterministic order
+  /// maps input coordinates to normalised ones: \f$ x \mapsto (x - c) / \mathrm{scale} \f$
+  Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
+  /// the fixed reflection used for the mirrored copy, in input coordinates
+  /// (through the plane \f$ x = c_x \f$); it is its own inverse
+  Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
+  std::size_t pairs_tested = 0;         ///< frame alignments tried (both sign choices counted)
+  std::size_t rejected_signature = 0;   ///< rejected because the curvatures differ
+  std::size_t rejected_alignment = 0;   ///< rejected because the neighbouring patches do not align
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+typedef CGAL::Simple_cartesian<double> Pairing_kernel;
+typedef CGAL::Search_traits_3<Pairing_kernel> Pairing_search_traits;
+typedef CGAL::Orthogonal_k_neighbor_search<Pairing_search_traits> Pairing_search;
+
+inline Pairing_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+// Mean distance from the patch points mapped by A to the support, with an
+// early exit once the mean cannot be below the threshold any more.
+inline bool patches_align(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A,
+                          const Pairing_search::Tree& tree, double threshold)
+{
+  double budget = threshold * static_cast<double>(patch.size());
+  for(const Eigen::Vector3d& q : patch) {
+    const Eigen::Vector3d mapped = A.topLeftCorner<3, 3>() * q + A.topRightCorner<3, 1>();
+    Pairing_search search(tree, to_point(mapped), 1);
+    budget -= std::sqrt(search.begin()->second);
+    if(budget < 0)
+      return false;
+  }
+  return true;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+proposes candidate symmetries from pairs of samples (Shi et al. 2016, Sec. 5.1, steps 2 and 4).
+
+Each sample of a random subset \f$ P' \f$ of `samples` (\f$ |P'| = |P| / 5 \f$)
+is paired with every sample of \f$ P \f$ and with every sample of the mirrored
+copy of \f$ P \f$ (the input reflected through a fixed plane): the
+transformation aligns the two local frames, for both sign choices of the
+principal directions, with the scale from the ratio of the curvatures (1
+when `rigid_only`) and the translation from the two points. A pair is kept
+when its curvatures agree (the cheap signature test of Mitra et al. 2006) and
+when the neighbouring patch of the source, mapped by the transformation,
+lies on the surface near the target (mean distance to the support sampling
+over a patch of about 9 support spacings, the paper's alignment error). Every kept transformation is mapped to the
+Lie algebra in normalised coordinates, so that its log-vector does not depend
+on the placement, orientation or scale of the input except through the adjoint.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result (and its order) does not depend on it.
+\tparam LieAlgebraMap a model of `LieAlgebraMap`
+
+\param samples the output of `sample_surface()`
+\param np optional named parameters among:
+\cgalNamedParamsBegin
+\cgalParam{`random_seed`, seed of the choice of \f$ P' \f$, `unsigned int`, 0}
+\cgalParam{`parameters::rigid_only`, restrict to rigid motions (scale 1), `bool`, `false`}
+\cgalParam{`parameters::reflections`, also pair with the mirrored copy, `bool`, `true`}
+\cgalParam{`parameters::curvature_tolerance`, relative difference of curvatures accepted, `double`, 0.15}
+\cgalParam{`parameters::alignment_tolerance`, accepted mean patch distance\, in support spacings, `double`, 1.0}
+\cgalNamedParamsEnd
+\param lie the map of the transformations to the voting domain (default: the SIM(3) logarithm)
+
+\throws std::invalid_argument if a tolerance is not positive or `samples` has no scale or support.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class LieAlgebraMap = Sim3_log_map<>,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Transformation_cloud pair_samples(const Sample_set& samples,
+                                  const NamedParameters& np = CGAL::parameters::default_values(),
+                                  const LieAlgebraMap& lie = LieAlgebraMap())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  const bool rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
+  const bool reflections = choose_parameter(get_parameter(np, internal_np::reflections), true);
+  const double curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), 0.15);
+  const double alignment_tolerance = choose_parameter(get_parameter(np, internal_np::alignment_tolerance), 1.0);
+  if(!(curvature_tolerance > 0) || !(alignment_tolerance > 0))
+    throw std::invalid_argument("pair_samples: tolerances must be positive");
+  if(!(samples.scale > 0) || samples.support.empty())
+    throw std::invalid_argument("pair_samples: the sample set has no scale or support (use sample_surface())");
+
+  Transformation_cloud cloud;
+  const std::vector<Sample>& P = samples.samples;
+  const std::size_t n = P.size();
+  const double scale = samples.scale;
+  const Eigen::Vector3d c = samples.centroid;
+  cloud.normalization.topLeftCorner<3, 3>() /= scale;
+  cloud.normalization.topRightCorner<3, 1>() = -c / scale;
+  cloud.mirror(0, 0) = -1.;
+  cloud.mirror(0, 3) = 2. * c.x();
+  if(n < 2)
+    return cloud;
+
+  // The support, in normalised coordinates, and each sample's patch: 12 of
+  // its 256 nearest support points (radius about 9 support spacings), spread
+  // over the distances and farthest first. A small patch would not
+  // discriminate: surfaces with the same curvatures agree to second order, so
+  // the patch must reach the size of the features; and a wrong alignment
+  // fails fastest at the far points, which the early exit uses.
+  std::vector<internal::Pairing_kernel::Point_3> support;
+  support.reserve(samples.support.size());
+  for(const Eigen::Vector3d& p : samples.support)
+    support.push_back(internal::to_point((p - c) / scale));
+  internal::Pairing_search::Tree tree(support.begin(), support.end());
+  tree.build();
+  const double normalised_area = samples.area / (scale * scale);
+  const double spacing = std::sqrt(normalised_area / static_cast<double>(support.size()));
+  const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support.size()));
+  std::vector<std::vector<Eigen::Vector3d> > patches(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = (P[i].point - c) / scale;
+    internal::Pairing_search search(tree, internal::to_point(p), patch_neighbors);
+    std::vector<Eigen::Vector3d> near;
+    for(const auto& neighbor : search)
+      near.emplace_back(neighbor.first.x(), neighbor.first.y(), neighbor.first.z());
+    for(std::size_t k = near.size(); k >= 1 && patches[i].size() < 12; k -= (std::max<std::size_t>)(1, near.size() / 12))
+      patches[i].push_back(near[k - 1]);
+  }
+
+  // P', by a seeded partial Fisher-Yates shuffle.
+  internal::Random_generator rng(seed);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  const std::size_t n_sources = (std::max<std::size_t>)(1, n / 5);
+  for(std::size_t k = 0; k < n_sources; ++k)
+    std::swap(order[k], order[k + rng.index(n - k)]);
+  std::vector<std::size_t> sources(order.begin(), order.begin() + n_sources);
+  std::sort(sources.begin(), sources.end());
+
+  // Frames in normalised coordinates; the mirrored frame negates d_min to stay direct.
+  const Eigen::Matrix3d M3 = cloud.mirror.topLeftCorner<3, 3>();
+  auto frame = [&](const Sample& s, bool mirrored) {
+    Eigen::Matrix3d F;
+    if(mirrored)
+      F << M3 * s.d_max, -(M3 * s.d_min), M3 * s.normal;
+    else
+      F << s.d_max, s.d_min, s.normal;
+    return F;
+  };
+  const Eigen::Matrix4d denormalization = cloud.normalization.inverse();
+  const Eigen::Matrix4d mirror_normalised = cloud.normalization * cloud.mirror * denormalization;
+
+  struct Counts { std::size_t tested = 0, signature = 0, alignment = 0; };
+  std::vector<std::vector<Transformation> > found(n_sources);
+  std::vector<Counts> counts(n_sources);
+  std::vector<std::size_t> source_slots(n_sources);
+  std::iota(source_slots.begin(), source_slots.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(source_slots, [&](std::size_t slot) {
+    const std::size_t i = sources[slot];
+    const Sample& a = P[i];
+    const Eigen::Vector3d pa = (a.point - c) / scale;
+    const Eigen::Matrix3d Fa = frame(a, false);
+    const double ka = std::hypot(a.k_max, a.k_min) * scale;
+    for(int pass = 0; pass < (reflections ? 2 : 1); ++pass) {
+      const bool mirrored = pass == 1;
+      for(std::size_t j = 0; j < n; ++j) {
+        if(j == i && !mirrored)
+          continue;
+        const Sample& b = P[j];
+        // signature: same curvatures, up to the scale of the transformation
+        const double kb = std::hypot(b.k_max, b.k_min) * scale;
+        const double w = rigid_only ? 1. : ka / kb;
+        const double tolerance = curvature_tolerance * (std::max)(ka, w * kb);
+        counts[slot].tested += 2;
+        if(std::abs(a.k_max * scale - w * b.k_max * scale) > tolerance ||
+           std::abs(a.k_min * scale - w * b.k_min * scale) > tolerance) {
+          counts[slot].signature += 2;
+          continue;
+        }
+        Eigen::Vector3d pb = (b.point - c) / scale;
+        if(mirrored)
+          pb = (mirror_normalised * pb.homogeneous()).head<3>();
+        const Eigen::Matrix3d Fb = frame(b, mirrored);
+        // principal directions are defined up to a joint sign, so which sign
+        // choice comes first depends on the input's frame: the kept candidates
+        // of a pair are emitted by decreasing trace of the symmetry's linear
+        // part, which conjugation does not change.
+        const std::size_t first = found[slot].size();
+        for(int sign = 1; sign >= -1; sign -= 2) {
+          const Eigen::Matrix3d R = Fb * Eigen::Vector3d(sign, sign, 1).asDiagonal() * Fa.transpose();
+          Eigen::Matrix4d A = Eigen::Matrix4d::Identity(); // normalised, proper
+          A.topLeftCorner<3, 3>() = w * R;
+          A.topRightCorner<3, 1>() = pb - w * R * pa;
+          // the symmetry of the input itself (M A for a mirrored pair) must map
+          // the source patch onto the surface
+          const Eigen::Matrix4d symmetry_normalised = mirrored ? Eigen::Matrix4d(mirror_normalised * A) : A;
+          if(!internal::patches_align(patches[i], symmetry_normalised, tree, alignment_tolerance * spacing)) {
+            ++counts[slot].alignment;
+            continue;
+          }
+          Transformation t;
+          t.log = lie.log(A);
+          t.matrix = denormalization * symmetry_normalised * cloud.normalization;
+          t.source = i;
+          t.target = j;
+          t.mirrored = mirrored;
+          found[slot].push_back(t);
+        }
+        if(found[slot].size() == first + 2) {
+          // key: trace, then (for ties, e.g. the two reflections of a sample
+          // with itself) how far the candidate moves the patch's far point
+          auto key = [&](const Transformation& t) {
+            const Eigen::Vector3d q = patches[i].empty() ? pa : patches[i].front();
+            const Eigen::Matrix4d normalised = cloud.normalization * t.matrix * denormalization;
+            return std::make_pair(t.matrix.topLeftCorner<3, 3>().trace(),
+                                  ((normalised * q.homogeneous()).head<3>() - q).norm());
+          };
+          const auto k0 = key(found[slot][first]), k1 = key(found[slot][first + 1]);
+          const bool tie = std::abs(k0.first - k1.first) <= 1e-9;
+          if(tie ? k0.second < k1.second : k0.first < k1.first)
+            std::swap(found[slot][first], found[slot][first + 1]);
+        }
+      }
+    }
+    return true;
+  });
+  for(std::size_t slot = 0; slot < n_sources; ++slot) {
+    cloud.transformations.insert(cloud.transformations.end(), found[slot].begin(), found[slot].end());
+    cloud.pairs_tested += counts[slot].tested;
+    cloud.rejected_signature += counts[slot].signature;
+    cloud.rejected_alignment += counts[slot].alignment;
+  }
+  return cloud;
+}
+
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_PAIR_SAMPLES_H
