@@ -238,7 +238,7 @@ TEST(PairSamples, ProposesTheReflectionOfAMirrorPair)
 TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
 {
   // Same seed on the moved, rotated and scaled input: the same candidates,
-  // conjugated (F T F^-1), in the same order; the direct log-vectors (in
+  // conjugated (F T F^-1), in the same order; the log-vectors (in
   // normalised coordinates) are rotated by F's rotation.
   const Three_copies scene(33);
   const auto a_samples = SD::sample_surface(scene.mesh, SDP::number_of_samples(600));
@@ -261,12 +261,11 @@ TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
       ASSERT_EQ(s.target, t.target);
       const Eigen::Matrix4d conjugated = F * s.matrix * F.inverse();
       ASSERT_LE((conjugated - t.matrix).norm(), 1e-6 * (1 + conjugated.norm()));
-      if(!s.mirrored) {
-        Eigen::Matrix<double, 7, 1> rotated = s.log;
-        rotated.head<3>() = R * s.log.head<3>();
-        rotated.segment<3>(3) = R * s.log.segment<3>(3);
-        ASSERT_LE((rotated - t.log).norm(), 1e-6 * (1 + s.log.norm()));
-      }
+      // the mirror plane moves with the input: mirrored votes rotate too
+      Eigen::Matrix<double, 7, 1> rotated = s.log;
+      rotated.head<3>() = R * s.log.head<3>();
+      rotated.segment<3>(3) = R * s.log.segment<3>(3);
+      ASSERT_LE((rotated - t.log).norm(), 1e-6 * (1 + s.log.norm())) << "mirrored " << s.mirrored;
     }
   }
 }

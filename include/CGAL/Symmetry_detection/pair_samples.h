@@ -15,6 +15,8 @@
 #include <CGAL/for_each.h>
 #include <CGAL/tags.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -55,8 +57,9 @@ struct Transformation_cloud
   std::vector<Transformation> transformations; ///< in a deterministic order
   /// maps input coordinates to normalised ones: \f$ x \mapsto (x - c) / \mathrm{scale} \f$
   Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
-  /// the fixed reflection used for the mirrored copy, in input coordinates
-  /// (through the plane \f$ x = c_x \f$); it is its own inverse
+  /// the reflection used for the mirrored copy, in input coordinates: through
+  /// the centroid, normal to the least principal axis of the surface (so it
+  /// moves with the input); it is its own inverse
   Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
   std::size_t pairs_tested = 0;         ///< frame alignments tried (both sign choices counted)
   std::size_t rejected_signature = 0;   ///< rejected because the curvatures differ
@@ -151,8 +154,15 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const Eigen::Vector3d c = samples.centroid;
   cloud.normalization.topLeftCorner<3, 3>() /= scale;
   cloud.normalization.topRightCorner<3, 1>() = -c / scale;
-  cloud.mirror(0, 0) = -1.;
-  cloud.mirror(0, 3) = 2. * c.x();
+  // The mirror plane goes through the centroid, normal to the least principal
+  // axis of the surface: attached to the shape, so that moving the input
+  // conjugates the mirrored votes too (a plane fixed in space would not).
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& p : samples.support)
+    covariance += (p - c) * (p - c).transpose();
+  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+  cloud.mirror.topLeftCorner<3, 3>() -= 2. * axis * axis.transpose();
+  cloud.mirror.topRightCorner<3, 1>() = 2. * axis * axis.dot(c);
   if(n < 2)
     return cloud;
 
