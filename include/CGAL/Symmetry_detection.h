@@ -17,5 +17,6 @@
 #include <CGAL/Symmetry_detection/Sample_set.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
+#include <CGAL/Symmetry_detection/cluster_transformations.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

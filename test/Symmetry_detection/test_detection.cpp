@@ -1,6 +1,7 @@
 // Tests of the detection pipeline's stages on procedural meshes with exact
 // ground truth, their moved/rotated/scaled copies, and CGAL's data set.
 
+#include <CGAL/Symmetry_detection/cluster_transformations.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 
@@ -267,5 +268,74 @@ TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
       rotated.segment<3>(3) = R * s.log.segment<3>(3);
       ASSERT_LE((rotated - t.log).norm(), 1e-6 * (1 + s.log.norm())) << "mirrored " << s.mirrored;
     }
+  }
+}
+
+// ---- mean shift --------------------------------------------------------------
+
+namespace {
+
+// Mean point error of the cluster's transformation against T or T^-1, over a
+// unit ball about c (a copy's radius is about 1).
+double cluster_error(const SD::Cluster& cluster, const SD::Transformation_cloud& cloud, const Eigen::Matrix4d& T,
+                     const Eigen::Vector3d& c)
+{
+  const SD::Sim3_log_map<> lie;
+  const Eigen::Matrix4d A = cloud.normalization.inverse() * lie.exp(cluster.center) * cloud.normalization;
+  return std::min(mean_point_error(A, T, c), mean_point_error(A, T.inverse(), c));
+}
+
+} // namespace
+
+TEST(ClusterTransformations, TopModesAreTheTrueSymmetriesOfThreeCopies)
+{
+  const Three_copies scene(31);
+  const auto samples = SD::sample_surface(scene.mesh, SDP::number_of_samples(2000));
+  const auto cloud = SD::pair_samples<CGAL::Parallel_if_available_tag>(samples, SDP::rigid_only(true));
+  double sigma = 0;
+  const auto clusters = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(
+      cloud, CGAL::parameters::default_values(), SD::Adjoint_invariant_metric<>(), &sigma);
+  ASSERT_GE(clusters.size(), 3u);
+  EXPECT_GT(sigma, 0.);
+  const Eigen::Vector3d c0 = (scene.placements[0] * Eigen::Vector4d(0, 0, 0, 1)).head<3>();
+  const Eigen::Vector3d c1 = (scene.placements[1] * Eigen::Vector4d(0, 0, 0, 1)).head<3>();
+  const std::vector<Eigen::Matrix4d> truth = scene.truth();
+  // each true symmetry is one of the three most-voted modes, before any
+  // refinement within 10% of a copy's radius (extraction refines further)
+  for(std::size_t k = 0; k < truth.size(); ++k) {
+    const Eigen::Vector3d& c = k < 2 ? c0 : c1;
+    double best = 1e9;
+    for(std::size_t m = 0; m < 3; ++m)
+      best = std::min(best, cluster_error(clusters[m], cloud, truth[k], c));
+    EXPECT_LT(best, 0.1) << "true symmetry " << k;
+  }
+  for(std::size_t m = 0; m + 1 < clusters.size(); ++m)
+    ASSERT_GE(clusters[m].members.size(), clusters[m + 1].members.size());
+}
+
+TEST(ClusterTransformations, InvariantUnderSimilaritiesAndThreadCount)
+{
+  const Three_copies scene(35);
+  const auto a_cloud = SD::pair_samples(SD::sample_surface(scene.mesh, SDP::number_of_samples(800)));
+  const auto a = SD::cluster_transformations(a_cloud);
+  const auto p = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(a_cloud);
+  ASSERT_EQ(a.size(), p.size());
+  for(std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].center, p[k].center);
+    ASSERT_EQ(a[k].members, p[k].members);
+  }
+  // the moved input: the same votes rotated, so the same modes rotated
+  sd_test::Random rnd(36);
+  const Eigen::Matrix3d R = rnd.rotation();
+  const Eigen::Matrix4d F = sd_test::similarity(250., R, rnd.in_ball(800.));
+  const auto b_cloud = SD::pair_samples(SD::sample_surface(sd_test::transformed(scene.mesh, F), SDP::number_of_samples(800)));
+  const auto b = SD::cluster_transformations(b_cloud);
+  ASSERT_EQ(a.size(), b.size());
+  for(std::size_t k = 0; k < std::min<std::size_t>(a.size(), 10); ++k) {
+    EXPECT_EQ(a[k].members, b[k].members) << "cluster " << k;
+    Eigen::Matrix<double, 7, 1> rotated = a[k].center;
+    rotated.head<3>() = R * a[k].center.head<3>();
+    rotated.segment<3>(3) = R * a[k].center.segment<3>(3);
+    EXPECT_LE((rotated - b[k].center).norm(), 1e-6 * (1 + rotated.norm())) << "cluster " << k;
   }
 }

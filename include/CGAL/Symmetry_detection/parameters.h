@@ -65,7 +65,7 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(reflections)
 CGAL_SYMMETRY_DETECTION_PARAMETER(curvature_tolerance)
 /// mean distance, in support spacings, accepted between a mapped patch and the surface. Default 1.
 CGAL_SYMMETRY_DETECTION_PARAMETER(alignment_tolerance)
-/// mean-shift kernel size as a fraction of the mean distance between random transformations. Default 0.05.
+/// mean-shift kernel size as a fraction of the mean distance between random transformations. Default 0.02.
 CGAL_SYMMETRY_DETECTION_PARAMETER(kernel_size_ratio)
 /// number of mean-shift seeds (all transformations when fewer). Default 2000.
 CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)

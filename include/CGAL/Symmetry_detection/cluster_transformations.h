@@ -1,0 +1,286 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_CLUSTER_TRANSFORMATIONS_H
+#define CGAL_SYMMETRY_DETECTION_CLUSTER_TRANSFORMATIONS_H
+
+#include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
+#include <CGAL/Symmetry_detection/pair_samples.h>
+#include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/internal/random.h>
+
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/for_each.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+\brief A mode of the voting cloud: the output of `cluster_transformations()`.
+*/
+struct Cluster
+{
+  /// the mode, a log-vector in the cloud's normalised coordinates
+  Eigen::Matrix<double, 7, 1> center;
+  /// indices into `Transformation_cloud::transformations` of the votes
+  /// (within three kernel sizes of the mode, either orientation)
+  std::vector<std::size_t> members;
+  /// whether the votes came through the mirrored copy (a reflection-type symmetry)
+  bool mirrored = false;
+  /// kernel density at the mode (sum of the Gaussian weights of its votes)
+  double density = 0;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// k-d tree over the rotation part sqrt(alpha) omega of the votes: since
+// alpha |omega|^2 <= |d|_A, a ball of radius r around sqrt(alpha) omega
+// holds every vote within |d|_A <= r^2 (and the ball around -omega, the
+// inverse orientations).
+struct Vote_index
+{
+  typedef CGAL::Simple_cartesian<double> Kernel;
+  typedef Kernel::Point_3 Point;
+  typedef boost::tuple<Point, std::size_t> Entry;
+  typedef CGAL::Search_traits_adapter<Entry, CGAL::Nth_of_tuple_property_map<0, Entry>,
+                                      CGAL::Search_traits_3<Kernel> > Traits;
+  typedef CGAL::Kd_tree<Traits> Tree;
+  typedef CGAL::Fuzzy_sphere<Traits> Sphere;
+  Tree tree;
+
+  template <class Logs>
+  Vote_index(const Logs& logs, const std::vector<std::size_t>& ids, double sqrt_alpha)
+  {
+    std::vector<Entry> entries;
+    for(std::size_t id : ids) {
+      const auto& l = logs[id];
+      entries.emplace_back(Point(sqrt_alpha * l[0], sqrt_alpha * l[1], sqrt_alpha * l[2]), id);
+    }
+    tree.insert(entries.begin(), entries.end());
+    tree.build();
+  }
+
+  // ids of the votes whose rotation part is within `radius` of +-omega (sorted, unique)
+  std::vector<std::size_t> near(const Eigen::Vector3d& omega, double sqrt_alpha, double radius) const
+  {
+    std::vector<Entry> found;
+    for(int sign = 1; sign >= -1; sign -= 2) {
+      const Point q(sign * sqrt_alpha * omega.x(), sign * sqrt_alpha * omega.y(), sign * sqrt_alpha * omega.z());
+      tree.search(std::back_inserter(found), Sphere(q, radius, 0.));
+    }
+    std::vector<std::size_t> ids;
+    ids.reserve(found.size());
+    for(const Entry& e : found)
+      ids.push_back(boost::get<1>(e));
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+  }
+};
+
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+finds the modes of the voting cloud by mean shift (Shi et al. 2016, eq. 11,
+with the inverse-aware distance of eq. 14): a transformation and its inverse
+vote for the same mode.
+
+The kernel is a Gaussian of the metric's (squared) distance,
+\f$ K = \exp(-d / 2\sigma^2) \f$, with
+\f$ \sigma \f$ = `kernel_size_ratio` times the mean distance between random
+pairs of votes (the paper's automatic calibration, in \f$ [0.01, 0.1] \f$).
+Seeds are a random subset of the votes; each climbs to its mode, modes
+closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
+identity are dropped (nearby samples of one part vote for it), and every vote
+joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
+part and culled with the lower bound \f$ \alpha|\omega|^2 + \gamma s^2 \f$
+before any exact distance, so no pass is quadratic in the number of votes
+(except among pure translations, whose rotation parts coincide). Direct and
+mirrored votes are clustered separately. Clusters are sorted by votes.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam Metric a model of `AdjointInvariantMetric`
+
+\param cloud the output of `pair_samples()`
+\param np optional named parameters among:
+\cgalNamedParamsBegin
+\cgalParam{`parameters::kernel_size_ratio`, \f$ \sigma \f$ over the mean distance between votes, `double`, 0.02}
+\cgalParam{`parameters::number_of_seeds`, mean-shift seeds, `std::size_t`, 2000}
+\cgalParam{`random_seed`, seed of the choice of seeds, `unsigned int`, 0}
+\cgalNamedParamsEnd
+\param metric the distance between votes
+\param kernel_size if not null, receives \f$ \sigma \f$
+
+\throws std::invalid_argument if a parameter is out of range.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric = Adjoint_invariant_metric<>,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
+                                             const NamedParameters& np = CGAL::parameters::default_values(),
+                                             const Metric& metric = Metric(), double* kernel_size = nullptr)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef Eigen::Matrix<double, 7, 1> Log;
+  const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), 0.02);
+  const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), 2000);
+  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  if(!(ratio > 0 && ratio <= 1) || n_seeds == 0)
+    throw std::invalid_argument("cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
+
+  const std::vector<Transformation>& votes = cloud.transformations;
+  std::vector<Cluster> clusters;
+  if(votes.empty())
+    return clusters;
+  std::vector<Log> logs(votes.size());
+  for(std::size_t k = 0; k < votes.size(); ++k)
+    logs[k] = votes[k].log;
+
+  // sigma from the mean (root) distance between random pairs of votes
+  internal::Random_generator rng(seed);
+  double sum = 0;
+  const std::size_t n_pairs = 4000;
+  for(std::size_t k = 0; k < n_pairs; ++k)
+    sum += std::sqrt(metric.inverse_aware_distance(logs[rng.index(logs.size())], logs[rng.index(logs.size())]));
+  const double sigma = ratio * sum / n_pairs;
+  if(kernel_size)
+    *kernel_size = sigma;
+  if(!(sigma > 0))
+    return clusters; // all votes coincide: no structure to find
+  const double sigma2 = sigma * sigma, reach2 = 9. * sigma2;
+  const double sqrt_alpha = std::sqrt(metric.alpha());
+
+  for(int pass = 0; pass < 2; ++pass) {
+    const bool mirrored = pass == 1;
+    std::vector<std::size_t> ids;
+    for(std::size_t k = 0; k < votes.size(); ++k)
+      if(votes[k].mirrored == mirrored)
+        ids.push_back(k);
+    if(ids.empty())
+      continue;
+    const internal::Vote_index index(logs, ids, sqrt_alpha);
+
+    // the vote y or -y, whichever is nearer to x, and its distance
+    auto oriented = [&](const Log& x, const Log& y, double& d) {
+      const double dp = metric.distance(x, y), dm = metric.distance(x, Log(-y));
+      d = (std::min)(dp, dm);
+      return dp <= dm ? y : Log(-y);
+    };
+    auto shift = [&](const Log& x, double& density) {
+      Log mean = Log::Zero();
+      density = 0;
+      for(std::size_t id : index.near(x.head<3>(), sqrt_alpha, 3. * sigma)) {
+        if((std::min)(metric.lower_bound(x - logs[id]), metric.lower_bound(x + logs[id])) > reach2)
+          continue;
+        double d;
+        const Log y = oriented(x, logs[id], d);
+        if(d > reach2)
+          continue;
+        const double w = std::exp(-0.5 * d / sigma2);
+        mean += w * y;
+        density += w;
+      }
+      return density > 0 ? Log(mean / density) : x;
+    };
+
+    // seeds: a seeded random subset, climbed independently (in parallel)
+    std::vector<std::size_t> seeds = ids;
+    for(std::size_t k = 0; k + 1 < seeds.size() && k < n_seeds; ++k)
+      std::swap(seeds[k], seeds[k + rng.index(seeds.size() - k)]);
+    seeds.resize((std::min)(seeds.size(), n_seeds));
+    std::vector<Log> modes(seeds.size());
+    std::vector<double> densities(seeds.size(), 0.);
+    std::vector<std::size_t> slots(seeds.size());
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t s) {
+      Log x = logs[seeds[s]];
+      double density = 0;
+      for(int it = 0; it < 100; ++it) {
+        const Log next = shift(x, density);
+        const double moved = metric.inverse_aware_distance(next, x);
+        x = next;
+        if(moved < 1e-8 * sigma2)
+          break;
+      }
+      modes[s] = x;
+      densities[s] = density;
+      return true;
+    });
+
+    // merge modes closer than sigma, densest first (deterministic order)
+    std::vector<std::size_t> by_density(seeds.size());
+    std::iota(by_density.begin(), by_density.end(), std::size_t(0));
+    std::stable_sort(by_density.begin(), by_density.end(),
+                     [&](std::size_t a, std::size_t b) { return densities[a] > densities[b]; });
+    std::vector<Cluster> found;
+    for(std::size_t s : by_density) {
+      bool merged = false;
+      for(const Cluster& c : found)
+        if(metric.inverse_aware_distance(c.center, modes[s]) < sigma2) {
+          merged = true;
+          break;
+        }
+      // the identity is no symmetry: nearby samples on one part vote for it
+      const bool trivial = metric.norm(modes[s]) < reach2;
+      if(!merged && !trivial && densities[s] > 0) {
+        Cluster c;
+        c.center = modes[s];
+        c.mirrored = mirrored;
+        c.density = densities[s];
+        found.push_back(c);
+      }
+    }
+
+    // each vote joins its nearest mode within 3 sigma (modes indexed like votes)
+    std::vector<Log> centers(found.size());
+    std::vector<std::size_t> center_ids(found.size());
+    for(std::size_t c = 0; c < found.size(); ++c) {
+      centers[c] = found[c].center;
+      center_ids[c] = c;
+    }
+    const internal::Vote_index center_index(centers, center_ids, sqrt_alpha);
+    for(std::size_t id : ids) {
+      double best = reach2;
+      std::size_t best_cluster = found.size();
+      for(std::size_t c : center_index.near(logs[id].head<3>(), sqrt_alpha, 3. * sigma)) {
+        const double d = metric.inverse_aware_distance(found[c].center, logs[id]);
+        if(d < best) {
+          best = d;
+          best_cluster = c;
+        }
+      }
+      if(best_cluster < found.size())
+        found[best_cluster].members.push_back(id);
+    }
+    for(Cluster& c : found)
+      if(!c.members.empty())
+        clusters.push_back(std::move(c));
+  }
+  std::stable_sort(clusters.begin(), clusters.end(),
+                   [](const Cluster& a, const Cluster& b) { return a.members.size() > b.members.size(); });
+  return clusters;
+}
+
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_CLUSTER_TRANSFORMATIONS_H
