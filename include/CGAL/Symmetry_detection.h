@@ -18,5 +18,7 @@
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
+#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

@@ -16,3 +16,14 @@ add_test(NAME consumer_project_builds_against_installed_package
                  -P ${CMAKE_SOURCE_DIR}/cmake/test_consumer.cmake)
 
 sd_test(test_detection test_detection.cpp)
+
+sd_test(test_symmetries test_symmetries.cpp)
+
+if(TARGET detect_symmetries)
+  add_test(NAME command_line_rejects_bad_input
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:detect_symmetries> -DWORK=${CMAKE_BINARY_DIR}/cli_errors
+                   -P ${CMAKE_SOURCE_DIR}/cmake/test_cli_errors.cmake)
+  add_test(NAME command_line_default_model
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:detect_symmetries> -DWORK=${CMAKE_BINARY_DIR}
+                   -P ${CMAKE_SOURCE_DIR}/cmake/test_cli_default.cmake)
+endif()

@@ -72,14 +72,16 @@ inline Mesh sphere(double r, int nu = 96, int nv = 48)
   return m;
 }
 
-// An asymmetric blob: a unit sphere with random smooth bumps (no symmetry).
-inline Mesh blob(unsigned seed, int nu = 128, int nv = 64)
+// An asymmetric blob: a unit sphere with random smooth bumps (no symmetry;
+// with few bumps, the bare pieces of sphere between them are partially
+// symmetric to each other, so `bumps` large covers them all).
+inline Mesh blob(unsigned seed, int nu = 128, int nv = 64, int n_bumps = 20)
 {
   std::mt19937_64 gen(seed);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> uniform(0.1, 0.3);
   std::vector<std::pair<Eigen::Vector3d, double> > bumps;
-  for(int k = 0; k < 20; ++k)
+  for(int k = 0; k < n_bumps; ++k)
     bumps.emplace_back(Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized(),
                        uniform(gen) * (k % 2 ? 1. : -0.6));
   Mesh m = sphere(1., nu, nv);

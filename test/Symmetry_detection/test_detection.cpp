@@ -336,6 +336,8 @@ TEST(ClusterTransformations, InvariantUnderSimilaritiesAndThreadCount)
     Eigen::Matrix<double, 7, 1> rotated = a[k].center;
     rotated.head<3>() = R * a[k].center.head<3>();
     rotated.segment<3>(3) = R * a[k].center.segment<3>(3);
-    EXPECT_LE((rotated - b[k].center).norm(), 1e-6 * (1 + rotated.norm())) << "cluster " << k;
+    // a mode and its negation are the same symmetry (T and T^-1, eq. 14)
+    EXPECT_LE(std::min((rotated - b[k].center).norm(), (rotated + b[k].center).norm()), 1e-6 * (1 + rotated.norm()))
+        << "cluster " << k;
   }
 }

@@ -104,7 +104,9 @@ is paired with every sample of \f$ P \f$ and with every sample of the mirrored
 copy of \f$ P \f$ (the input reflected through a fixed plane): the
 transformation aligns the two local frames, for both sign choices of the
 principal directions, with the scale from the ratio of the curvatures (1
-when `rigid_only`) and the translation from the two points. A pair is kept
+when `rigid_only`, and when the curvatures already agree at scale 1: the
+ratio is too noisy to tell a rigid symmetry from a slight similarity) and
+the translation from the two points. A pair is kept
 when its curvatures agree (the cheap signature test of Mitra et al. 2006) and
 when the neighbouring patch of the source, mapped by the transformation,
 lies on the surface near the target (mean distance to the support sampling
@@ -232,13 +234,19 @@ Transformation_cloud pair_samples(const Sample_set& samples,
         if(j == i && !mirrored)
           continue;
         const Sample& b = P[j];
-        // signature: same curvatures, up to the scale of the transformation
+        // signature: same curvatures, up to the scale of the transformation.
+        // The curvature ratio is a noisy scale estimate (about 10%), which
+        // would smear every rigid symmetry's votes along s: a pair whose
+        // curvatures agree at scale 1 votes as a rigid motion, the simpler model.
         const double kb = std::hypot(b.k_max, b.k_min) * scale;
-        const double w = rigid_only ? 1. : ka / kb;
-        const double tolerance = curvature_tolerance * (std::max)(ka, w * kb);
+        auto agree = [&](double w) {
+          const double tolerance = curvature_tolerance * (std::max)(ka, w * kb);
+          return std::abs(a.k_max * scale - w * b.k_max * scale) <= tolerance &&
+                 std::abs(a.k_min * scale - w * b.k_min * scale) <= tolerance;
+        };
+        const double w = rigid_only || agree(1.) ? 1. : ka / kb;
         counts[slot].tested += 2;
-        if(std::abs(a.k_max * scale - w * b.k_max * scale) > tolerance ||
-           std::abs(a.k_min * scale - w * b.k_min * scale) > tolerance) {
+        if(!agree(w)) {
           counts[slot].signature += 2;
           continue;
         }

@@ -21,6 +21,8 @@ enum curvature_tolerance_t { curvature_tolerance };
 enum alignment_tolerance_t { alignment_tolerance };
 enum kernel_size_ratio_t { kernel_size_ratio };
 enum number_of_seeds_t { number_of_seeds };
+enum minimum_area_ratio_t { minimum_area_ratio };
+enum maximum_number_of_symmetries_t { maximum_number_of_symmetries };
 } // namespace internal_np
 /// \endcond
 
@@ -69,6 +71,11 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(alignment_tolerance)
 CGAL_SYMMETRY_DETECTION_PARAMETER(kernel_size_ratio)
 /// number of mean-shift seeds (all transformations when fewer). Default 2000.
 CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)
+
+/// smallest symmetric region reported, as a fraction of the total area. Default 0.02.
+CGAL_SYMMETRY_DETECTION_PARAMETER(minimum_area_ratio)
+/// number of most-voted modes extracted. Default 30.
+CGAL_SYMMETRY_DETECTION_PARAMETER(maximum_number_of_symmetries)
 
 #undef CGAL_SYMMETRY_DETECTION_PARAMETER
 

@@ -1,0 +1,365 @@
+// detect_symmetries: the package's command-line program. Reads a mesh, runs
+// CGAL::Symmetry_detection::detect_symmetries() and writes what it found as
+// JSON (../shared/spec/result-format.md) and as a table on standard output.
+//
+//   detect_symmetries [INPUT] [--json OUT.json] [--seed N] [--samples N]
+//                     [--threads N] [--no-reflections] [--no-orbits] [--rigid] [--quiet]
+//
+// With no INPUT it runs on a built-in scene and says which.
+
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#endif
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <utility>
+#include <array>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
+
+namespace SD = CGAL::Symmetry_detection;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+namespace {
+
+struct Options
+{
+  std::string input, json;
+  unsigned seed = 0;
+  std::size_t samples = 2000;
+  int threads = 0;
+  bool reflections = true, orbits = true, rigid = false, quiet = false;
+};
+
+bool isatty_stderr() { return ::isatty(2) == 1; }
+
+[[noreturn]] void fail(const std::string& message)
+{
+  std::cerr << "detect_symmetries: " << message << std::endl;
+  std::exit(1);
+}
+
+template <class T>
+T number(const std::string& flag, const char* text)
+{
+  std::istringstream in(text ? text : "");
+  T value;
+  if(!(in >> value) || !in.eof())
+    fail("option " + flag + " needs a non-negative number");
+  return value;
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if(a == "--json") {
+      const char* v = next();
+      if(!v)
+        fail("option --json needs a file name (or - for standard output)");
+      o.json = v;
+    } else if(a == "--seed")
+      o.seed = number<unsigned>(a, next());
+    else if(a == "--samples")
+      o.samples = number<std::size_t>(a, next());
+    else if(a == "--threads")
+      o.threads = number<int>(a, next());
+    else if(a == "--no-reflections")
+      o.reflections = false;
+    else if(a == "--no-orbits")
+      o.orbits = false;
+    else if(a == "--rigid")
+      o.rigid = true;
+    else if(a == "--quiet")
+      o.quiet = true;
+    else if(a == "--help" || a == "-h") {
+      std::cout << "usage: detect_symmetries [INPUT.off|.ply|.obj|.stl] [--json OUT.json|-] [--seed N] [--samples N]\n"
+                   "                         [--threads N] [--no-reflections] [--no-orbits] [--rigid] [--quiet]\n";
+      std::exit(0);
+    } else if(!a.empty() && a[0] == '-')
+      fail("unknown option " + a + " (see --help)");
+    else if(o.input.empty())
+      o.input = a;
+    else
+      fail("more than one input given");
+  }
+  if(o.samples < 10)
+    fail("--samples must be at least 10");
+  return o;
+}
+
+// The built-in scene: an asymmetric bumpy ball (a sphere densely covered with
+// random smooth bumps, so no piece of it is symmetric to another), a copy
+// moved by a screw, and a mirror image: a screw and a reflection to find.
+Mesh default_scene()
+{
+  const int nu = 128, nv = 64;
+  std::mt19937_64 gen(2016);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> height(0.1, 0.3);
+  std::vector<std::pair<Eigen::Vector3d, double> > bumps;
+  for(int k = 0; k < 80; ++k)
+    bumps.emplace_back(Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized(),
+                       height(gen) * (k % 2 ? 1. : -0.6));
+  auto ball_point = [&](double theta, double phi) {
+    const Eigen::Vector3d x(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
+    double r = 1.;
+    for(const auto& b : bumps)
+      r += b.second * std::exp(-(x - b.first).squaredNorm() / 0.12);
+    return Eigen::Vector3d(r * x);
+  };
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 2).normalized()).toRotationMatrix();
+  Mesh scene;
+  for(int copy = 0; copy < 3; ++copy) {
+    auto place = [&](Eigen::Vector3d p) {
+      if(copy == 1)
+        p = R * p + Eigen::Vector3d(4, 1, 0);
+      if(copy == 2)
+        p = Eigen::Vector3d(p.x(), -p.y() - 4, p.z()); // mirror image through y = -2
+      return scene.add_vertex(K::Point_3(p.x(), p.y(), p.z()));
+    };
+    const bool flip = copy == 2; // keep the mirror image's normals outward
+    auto face = [&](Mesh::Vertex_index a, Mesh::Vertex_index b, Mesh::Vertex_index c) {
+      flip ? scene.add_face(a, c, b) : scene.add_face(a, b, c);
+    };
+    const Mesh::Vertex_index south = place(Eigen::Vector3d(ball_point(0, -M_PI / 2)));
+    std::vector<Mesh::Vertex_index> ring;
+    for(int j = 1; j < nv; ++j)
+      for(int i = 0; i < nu; ++i)
+        ring.push_back(place(ball_point(2 * M_PI * i / nu, -M_PI / 2 + M_PI * j / nv)));
+    const Mesh::Vertex_index north = place(Eigen::Vector3d(ball_point(0, M_PI / 2)));
+    auto at = [&](int j, int i) { return ring[(j - 1) * nu + (i % nu)]; };
+    for(int i = 0; i < nu; ++i) {
+      face(south, at(1, i + 1), at(1, i));
+      face(north, at(nv - 1, i), at(nv - 1, i + 1));
+    }
+    for(int j = 1; j < nv - 1; ++j)
+      for(int i = 0; i < nu; ++i) {
+        face(at(j, i), at(j, i + 1), at(j + 1, i + 1));
+        face(at(j, i), at(j + 1, i + 1), at(j + 1, i));
+      }
+  }
+  return scene;
+}
+
+Mesh read_input(const std::string& path)
+{
+  if(!std::ifstream(path))
+    fail("cannot open " + path);
+  Mesh mesh;
+  // The plain reader is fast; the repairing one only when it fails (ARCHITECTURE.md).
+  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh)) {
+    mesh.clear();
+    if(!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(path, mesh) || is_empty(mesh))
+      fail("cannot read a polygon mesh from " + path + " (point sets are not supported yet)");
+  }
+  if(num_faces(mesh) == 0)
+    fail(path + " has no faces");
+  for(auto v : mesh.vertices()) {
+    const K::Point_3& p = mesh.point(v);
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      fail(path + " has a non-finite vertex coordinate");
+  }
+  if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
+    fail("cannot triangulate the faces of " + path);
+  return mesh;
+}
+
+// ---- JSON ---------------------------------------------------------------------
+
+std::string num(double x)
+{
+  if(!std::isfinite(x))
+    return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string vec(const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
+
+std::string matrix(const Eigen::Matrix4d& m)
+{
+  std::string s = "[";
+  for(int i = 0; i < 4; ++i) {
+    s += i ? ", [" : "[";
+    for(int j = 0; j < 4; ++j)
+      s += (j ? ", " : "") + num(i == 3 ? (j == 3 ? 1. : 0.) : m(i, j));
+    s += "]";
+  }
+  return s + "]";
+}
+
+std::string quoted(const std::string& text)
+{
+  std::string s = "\"";
+  for(char c : text) {
+    if(c == '"' || c == '\\')
+      s += '\\';
+    if(static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+      s += buffer;
+    } else
+      s += c;
+  }
+  return s + "\"";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const Options options = parse(argc, argv);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    Mesh mesh;
+    std::string path = options.input;
+    if(path.empty()) {
+      path = "built-in: an asymmetric bumpy ball, a copy moved by a screw, and a mirror image through y = -2";
+      if(!options.quiet)
+        std::cerr << "detect_symmetries: no input given, running on the " << path << std::endl;
+      mesh = default_scene();
+    } else {
+      mesh = read_input(path);
+    }
+
+    int threads = options.threads > 0 ? options.threads
+                                      : static_cast<int>((std::max)(1u, std::thread::hardware_concurrency()));
+#ifdef CGAL_LINKED_WITH_TBB
+    if(options.threads == 0)
+      threads = tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+#else
+    threads = 1; // built without TBB: the stages run sequentially
+#endif
+
+    int shown = -1;
+    const std::function<bool(double)> progress = [&](double x) {
+      const int percent = static_cast<int>(100 * x + 0.5);
+      if(!options.quiet && percent != shown && isatty_stderr())
+        std::fprintf(stderr, "\rdetect_symmetries: %3d%%", percent);
+      shown = percent;
+      return true;
+    };
+    std::vector<SD::Symmetry> symmetries;
+    SD::Detection_statistics stats;
+    const auto np = SD::parameters::rigid_only(
+        options.rigid, SD::parameters::reflections(options.reflections, CGAL::parameters::number_of_samples(options.samples)
+                                                                              .random_seed(options.seed)
+                                                                              .callback(progress)));
+    SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
+    if(!options.quiet && isatty_stderr())
+      std::fprintf(stderr, "\n");
+    const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    // ---- summary table
+    std::printf("%s: %zu vertices, %zu faces; %zu samples, %zu votes, %zu clusters, %.0f ms\n", path.c_str(),
+                static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), stats.samples,
+                stats.transformations, stats.clusters, total_ms);
+    std::printf("%3s  %-16s %6s %9s %8s  %s\n", "id", "type", "votes", "rms_rel", "area", "axis / plane / vector");
+    for(std::size_t k = 0; k < symmetries.size(); ++k) {
+      const SD::Symmetry& s = symmetries[k];
+      char geometry[200] = "";
+      if(s.has_plane)
+        std::snprintf(geometry, sizeof geometry, "plane n=(%.3f %.3f %.3f) through (%.3g %.3g %.3g)", s.plane_normal.x(),
+                      s.plane_normal.y(), s.plane_normal.z(), s.plane_point.x(), s.plane_point.y(), s.plane_point.z());
+      else if(s.has_axis)
+        std::snprintf(geometry, sizeof geometry, "axis d=(%.3f %.3f %.3f) through (%.3g %.3g %.3g), %.1f deg",
+                      s.axis_direction.x(), s.axis_direction.y(), s.axis_direction.z(), s.axis_point.x(),
+                      s.axis_point.y(), s.axis_point.z(), s.angle * 180 / M_PI);
+      else
+        std::snprintf(geometry, sizeof geometry, "vector (%.3g %.3g %.3g)", s.vector.x(), s.vector.y(), s.vector.z());
+      std::printf("%3zu  %-16s %6zu %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind).c_str(), s.votes, s.rms_error_rel,
+                  100 * s.area_rel, geometry,
+                  std::abs(s.scale - 1) > 1e-2 ? (" scale " + std::to_string(s.scale)).c_str() : "");
+    }
+    if(symmetries.empty())
+      std::printf("no symmetry found\n");
+
+    if(options.json.empty())
+      return 0;
+    // ---- JSON (result-format.md)
+    std::ostringstream j;
+    const SD::Adjoint_invariant_metric<> metric;
+    j << "{\n  \"input\": {\"path\": " << quoted(path) << ", \"vertices\": " << num_vertices(mesh)
+      << ", \"faces\": " << num_faces(mesh) << ", \"points\": 0, \"bbox_diagonal\": " << num(stats.bbox_diagonal)
+      << "},\n";
+    j << "  \"parameters\": {\"seed\": " << options.seed << ", \"samples\": " << options.samples
+      << ", \"alpha\": " << num(metric.alpha()) << ", \"beta\": " << num(metric.beta()) << ", \"gamma\": "
+      << num(metric.gamma()) << ", \"epsilon\": " << num(metric.epsilon()) << ", \"kernel_size\": "
+      << num(stats.kernel_size) << ", \"kernel_size_ratio\": 0.02, \"rigid_only\": " << (options.rigid ? "true" : "false")
+      << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
+      << (options.orbits ? "true" : "false") << ", \"umbilic_ratio\": 0.75, \"curvature_tolerance\": 0.15"
+      << ", \"alignment_tolerance\": 1, \"minimum_area_ratio\": 0.02, \"input_scale\": " << num(stats.scale) << "},\n";
+    j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"pairs\": " << stats.pairs
+      << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters
+      << ", \"threads\": " << threads << "},\n";
+    j << "  \"timings_ms\": {\"sampling\": " << num(stats.timings_ms[0]) << ", \"pairing\": " << num(stats.timings_ms[1])
+      << ", \"clustering\": " << num(stats.timings_ms[2]) << ", \"orbits\": 0, \"extraction\": "
+      << num(stats.timings_ms[3]) << ", \"total\": " << num(total_ms) << "},\n";
+    j << "  \"symmetries\": [";
+    for(std::size_t k = 0; k < symmetries.size(); ++k) {
+      const SD::Symmetry& s = symmetries[k];
+      j << (k ? ",\n" : "\n") << "    {\"id\": " << k << ", \"type\": " << quoted(SD::to_string(s.kind))
+        << ", \"matrix\": " << matrix(s.matrix) << ", \"log\": [";
+      for(int i = 0; i < 7; ++i)
+        j << (i ? ", " : "") << num(s.log[i]);
+      j << "], \"scale\": " << num(s.scale) << ", \"votes\": " << s.votes << ", \"rms_error_rel\": "
+        << num(s.rms_error_rel) << ", \"region\": {\"faces\": " << s.region_faces.size() << ", \"area_rel\": "
+        << num(s.area_rel) << "}";
+      if(s.has_axis)
+        j << ", \"axis\": {\"point\": " << vec(s.axis_point) << ", \"direction\": " << vec(s.axis_direction)
+          << ", \"angle_deg\": " << num(s.angle * 180 / M_PI) << "}";
+      if(s.has_plane)
+        j << ", \"plane\": {\"point\": " << vec(s.plane_point) << ", \"normal\": " << vec(s.plane_normal) << "}";
+      if(s.kind == SD::Symmetry_kind::translation || s.kind == SD::Symmetry_kind::screw ||
+         s.kind == SD::Symmetry_kind::glide_reflection || s.kind == SD::Symmetry_kind::point_reflection)
+        j << ", \"vector\": " << vec(s.vector);
+      j << "}";
+    }
+    j << (symmetries.empty() ? "" : "\n  ") << "],\n  \"orbits\": []\n}\n";
+    if(options.json == "-") {
+      std::cout << j.str();
+    } else {
+      // never a partial file: write aside, then rename
+      const std::string temporary = options.json + ".partial";
+      {
+        std::ofstream out(temporary);
+        if(!(out << j.str()) || !out.flush())
+          fail("cannot write " + options.json);
+      }
+      if(std::rename(temporary.c_str(), options.json.c_str()) != 0) {
+        std::remove(temporary.c_str());
+        fail("cannot write " + options.json);
+      }
+    }
+  } catch(const std::exception& e) {
+    fail(e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,154 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_SYMMETRY_H
+#define CGAL_SYMMETRY_DETECTION_SYMMETRY_H
+
+#include <CGAL/Symmetry_detection/internal/lie_algebra.h>
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+The kinds of symmetry, by the geometry of the transformation.
+*/
+enum class Symmetry_kind
+{
+  reflection,       ///< through a plane
+  rotation,         ///< about an axis
+  translation,      ///< by a vector
+  screw,            ///< rotation about an axis and translation along it
+  glide_reflection, ///< reflection and translation parallel to the plane
+  rotoreflection,   ///< rotation about an axis and reflection through the plane orthogonal to it
+  point_reflection, ///< through a point
+  similarity        ///< a uniform scale other than 1 (with a rotation or reflection)
+};
+
+/// returns the name used in the JSON output ("reflection", "rotation", ...).
+inline std::string to_string(Symmetry_kind kind)
+{
+  switch(kind) {
+  case Symmetry_kind::reflection: return "reflection";
+  case Symmetry_kind::rotation: return "rotation";
+  case Symmetry_kind::translation: return "translation";
+  case Symmetry_kind::screw: return "screw";
+  case Symmetry_kind::glide_reflection: return "glide_reflection";
+  case Symmetry_kind::rotoreflection: return "rotoreflection";
+  case Symmetry_kind::point_reflection: return "point_reflection";
+  default: return "similarity";
+  }
+}
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+\brief A detected symmetry: a transformation that maps a region of the input onto another part of it.
+*/
+struct Symmetry
+{
+  Symmetry_kind kind = Symmetry_kind::similarity; ///< its kind
+  /// the 4x4 matrix acting on homogeneous points of the input: \f$ q = A\,[p; 1] \f$
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+  /// log-vector \f$ (\omega, u, s) \f$ of `matrix` in the input's units (for an
+  /// orientation-reversing `matrix`, of `mirror * matrix`)
+  Eigen::Matrix<double, 7, 1> log = Eigen::Matrix<double, 7, 1>::Zero();
+  double scale = 1;            ///< the uniform scale of `matrix`
+  std::size_t votes = 0;       ///< votes of its cluster (both orientations)
+  std::vector<std::size_t> region_faces; ///< indices of the faces where it holds
+  double region_area = 0;      ///< area of the region
+  double area_rel = 0;         ///< region area over the total area
+  double rms_error = 0;        ///< RMS distance from the mapped region to the surface
+  double rms_error_rel = 0;    ///< `rms_error` over the bounding-box diagonal
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();     ///< rotations, screws, rotoreflections
+  Eigen::Vector3d axis_direction = Eigen::Vector3d::Zero(); ///< unit; rotations, screws, rotoreflections
+  double angle = 0;            ///< rotation angle in radians, in \f$ [0, \pi] \f$
+  Eigen::Vector3d plane_point = Eigen::Vector3d::Zero();    ///< reflections and glide reflections
+  Eigen::Vector3d plane_normal = Eigen::Vector3d::Zero();   ///< unit
+  /// translations: the vector; screws and glide reflections: the translation along the axis or plane;
+  /// point reflections: the centre
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+  bool has_axis = false;  ///< whether the axis fields apply
+  bool has_plane = false; ///< whether the plane fields apply
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Fills kind, scale, angle, axis, plane and vector of `s` from s.matrix.
+// `length` is the input's scale: translations below 1e-3 length are zero.
+inline void classify(Symmetry& s, double length)
+{
+  const Matrix3 L = s.matrix.topLeftCorner<3, 3>();
+  const Vector3 b = s.matrix.topRightCorner<3, 1>();
+  const double det = L.determinant();
+  const double w = std::cbrt(std::abs(det));
+  s.scale = w;
+  const Matrix3 Q = L / w;
+  const double small_length = 1e-2 * length, small_angle = 2e-2;
+  const bool scaled = std::abs(std::log(w)) > 1e-2;
+  auto fixed_point = [&](const Matrix3& I_minus_Q, const Vector3& rhs) {
+    Eigen::JacobiSVD<Matrix3> svd(I_minus_Q, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    svd.setThreshold(1e-6);
+    return Vector3(svd.solve(rhs));
+  };
+  if(det > 0) {
+    const Vector3 omega = so3_log(Q);
+    s.angle = omega.norm();
+    if(s.angle > small_angle) {
+      s.axis_direction = omega / s.angle;
+      const double along = b.dot(s.axis_direction);
+      s.axis_point = fixed_point(Matrix3::Identity() - L, b - along * s.axis_direction);
+      s.vector = along * s.axis_direction;
+      s.has_axis = true;
+      s.kind = scaled ? Symmetry_kind::similarity
+                      : (std::abs(along) < small_length ? Symmetry_kind::rotation : Symmetry_kind::screw);
+    } else {
+      s.vector = b;
+      s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::translation;
+    }
+    return;
+  }
+  // orientation reversing: Q = -S with S a rotation by psi about m
+  const Vector3 omega = so3_log(Matrix3(-Q));
+  const double psi = omega.norm();
+  if(psi < small_angle) { // Q = -I
+    s.vector = fixed_point(Matrix3::Identity() - L, b);
+    s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::point_reflection;
+    return;
+  }
+  const Vector3 m = omega / psi;
+  if(M_PI - psi < small_angle) { // a reflection through the plane orthogonal to m
+    const double bn = b.dot(m);
+    const Vector3 tangential = b - bn * m;
+    s.plane_normal = m;
+    s.plane_point = 0.5 * bn * m;
+    s.vector = tangential;
+    s.has_plane = true;
+    s.kind = scaled ? Symmetry_kind::similarity
+                    : (tangential.norm() < small_length ? Symmetry_kind::reflection : Symmetry_kind::glide_reflection);
+    return;
+  }
+  s.axis_direction = m;
+  s.angle = M_PI - psi;
+  s.axis_point = fixed_point(Matrix3::Identity() - L, b);
+  s.has_axis = true;
+  s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::rotoreflection;
+}
+
+} // namespace internal
+/// \endcond
+
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_SYMMETRY_H

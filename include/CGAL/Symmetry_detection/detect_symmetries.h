@@ -1,0 +1,208 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_DETECT_SYMMETRIES_H
+#define CGAL_SYMMETRY_DETECTION_DETECT_SYMMETRIES_H
+
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/cluster_transformations.h>
+#include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/pair_samples.h>
+#include <CGAL/Symmetry_detection/sample_surface.h>
+
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+\brief What `detect_symmetries()` measured on the way, for reports.
+*/
+struct Detection_statistics
+{
+  std::size_t samples = 0;         ///< samples kept after pruning
+  std::size_t pairs = 0;           ///< frame alignments tried
+  std::size_t transformations = 0; ///< votes in the cloud
+  std::size_t clusters = 0;        ///< modes found by mean shift
+  double kernel_size = 0;          ///< mean-shift \f$ \sigma \f$ (normalised units)
+  double scale = 0;                ///< the input's invariant length scale
+  double bbox_diagonal = 0;        ///< diagonal of the input's bounding box
+  double timings_ms[4] = {0, 0, 0, 0}; ///< sampling, pairing, clustering, extraction
+};
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+detects the partial, local and global symmetries of the triangle mesh `mesh`
+and writes them, as `Symmetry` objects sorted by votes, to `out`.
+
+Chains `sample_surface()`, `pair_samples()` and `cluster_transformations()`,
+then extracts each of the most-voted modes: the symmetric region is grown
+over the faces from those of the mode's votes (faces whose centroid the
+transformation maps within 1% of the input's scale onto the surface, with
+agreeing normals), the transformation is refined on it (ICP, keeping a
+reflection a reflection) and the region regrown; the RMS error and area are
+measured there. Symmetries whose region covers less than `minimum_area_ratio`
+of the surface are dropped, and duplicates (the same transformation or its
+inverse, found twice) merged. Every threshold is relative to the input's
+invariant scale, so moving, rotating or scaling the input gives the same
+symmetries, conjugated.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
+\tparam OutputIterator an output iterator accepting `Symmetry`
+
+\param mesh the input
+\param out where the symmetries go
+\param np the named parameters of the stages (`number_of_samples`, `random_seed`,
+`parameters::rigid_only`, `parameters::reflections`, `parameters::kernel_size_ratio`, ...), and:
+\cgalNamedParamsBegin
+\cgalParam{`callback`, progress in [0\, 1]; returning `false` cancels (an empty result), `std::function<bool(double)>`, none}
+\cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
+\cgalParam{`parameters::maximum_number_of_symmetries`, modes extracted, `std::size_t`, 30}
+\cgalNamedParamsEnd
+\param statistics if not null, receives what was measured
+
+\throws std::invalid_argument on invalid input (see `sample_surface()`).
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
+                                 const NamedParameters& np = CGAL::parameters::default_values(),
+                                 Detection_statistics* statistics = nullptr)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef std::chrono::steady_clock Clock;
+  const std::function<bool(double)> callback =
+      choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  const double minimum_area = choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), 0.02);
+  const std::size_t maximum = choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetries), 30);
+  const bool rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, mesh));
+  auto progress = [&](double x) { return !callback || callback(x); };
+  Detection_statistics stats;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+
+  auto t0 = Clock::now();
+  const Sample_set samples = sample_surface<ConcurrencyTag>(mesh, np);
+  auto t1 = Clock::now();
+  stats.timings_ms[0] = ms(t0, t1);
+  stats.samples = samples.samples.size();
+  stats.scale = samples.scale;
+  if(!progress(0.2)) {
+    if(statistics)
+      *statistics = stats;
+    return out;
+  }
+  const Transformation_cloud cloud = pair_samples<ConcurrencyTag>(samples, np);
+  auto t2 = Clock::now();
+  stats.timings_ms[1] = ms(t1, t2);
+  stats.pairs = cloud.pairs_tested;
+  stats.transformations = cloud.transformations.size();
+  if(!progress(0.5)) {
+    if(statistics)
+      *statistics = stats;
+    return out;
+  }
+  const std::vector<Cluster> clusters =
+      cluster_transformations<ConcurrencyTag>(cloud, np, Adjoint_invariant_metric<>(), &stats.kernel_size);
+  auto t3 = Clock::now();
+  stats.timings_ms[2] = ms(t2, t3);
+  stats.clusters = clusters.size();
+  if(!progress(0.7)) {
+    if(statistics)
+      *statistics = stats;
+    return out;
+  }
+
+  // ---- extraction ----------------------------------------------------------
+  const internal::Surface_index surface(mesh, vpm);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for(const Eigen::Vector3d& p : samples.support) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  stats.bbox_diagonal = (hi - lo).norm();
+  const Sim3_log_map<> lie;
+  const Eigen::Matrix4d N = cloud.normalization, N_inv = N.inverse();
+  const double tolerance = 0.01 * samples.scale;
+  // points to compare two transformations on (a strided subset of the support)
+  std::vector<Eigen::Vector3d> probes;
+  for(std::size_t k = 0; k < samples.support.size(); k += (std::max<std::size_t>)(1, samples.support.size() / 200))
+    probes.push_back(samples.support[k]);
+  auto same = [&](const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
+    double d = 0, d_inv = 0;
+    const Eigen::Matrix4d b_inv = b.inverse();
+    for(const Eigen::Vector3d& p : probes) {
+      d += ((a - b) * p.homogeneous()).head<3>().norm();
+      d_inv += ((a - b_inv) * p.homogeneous()).head<3>().norm();
+    }
+    return (std::min)(d, d_inv) / probes.size() < 2. * tolerance;
+  };
+
+  std::vector<Symmetry> found;
+  for(std::size_t c = 0; c < clusters.size() && c < maximum; ++c) {
+    if(!progress(0.7 + 0.3 * c / (std::min)(clusters.size(), maximum)))
+      break;
+    const Cluster& cluster = clusters[c];
+    const Eigen::Matrix4d A = lie.exp(cluster.center);
+    Eigen::Matrix4d T = N_inv * (cluster.mirrored ? Eigen::Matrix4d(N * cloud.mirror * N_inv * A) : A) * N;
+    // seeds: the faces of the votes' sources (targets for votes of T^-1)
+    std::vector<std::size_t> seeds;
+    for(std::size_t id : cluster.members) {
+      const Transformation& t = cloud.transformations[id];
+      const bool forward = (t.log - cluster.center).squaredNorm() <= (t.log + cluster.center).squaredNorm();
+      seeds.push_back(samples.samples[forward ? t.source : t.target].face);
+    }
+    std::vector<std::size_t> region = internal::grow_region(surface, T, seeds, 3. * tolerance);
+    for(int round = 0; round < 2 && region.size() >= 4; ++round) {
+      T = internal::refine(surface, T, internal::region_points(surface, region), cloud.mirror, !rigid_only, 5);
+      region = internal::grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
+    }
+    Symmetry s;
+    s.matrix = T;
+    s.votes = cluster.members.size();
+    s.region_faces = region;
+    for(std::size_t f : region)
+      s.region_area += surface.area(f);
+    s.area_rel = s.region_area / surface.total_area();
+    if(s.area_rel < minimum_area)
+      continue;
+    s.rms_error = internal::rms_distance(surface, T, internal::region_points(surface, region));
+    s.rms_error_rel = stats.bbox_diagonal > 0 ? s.rms_error / stats.bbox_diagonal : 0.;
+    internal::classify(s, samples.scale);
+    const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
+    s.log = lie.log(improper ? Eigen::Matrix4d(cloud.mirror * T) : T);
+    bool duplicate = false;
+    for(Symmetry& kept : found)
+      if(same(kept.matrix, s.matrix)) {
+        duplicate = true;
+        break;
+      }
+    if(!duplicate)
+      found.push_back(std::move(s));
+  }
+  std::stable_sort(found.begin(), found.end(), [](const Symmetry& a, const Symmetry& b) { return a.votes > b.votes; });
+  stats.timings_ms[3] = ms(t3, Clock::now());
+  progress(1.);
+  if(statistics)
+    *statistics = stats;
+  for(Symmetry& s : found)
+    *out++ = std::move(s);
+  return out;
+}
+
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_DETECT_SYMMETRIES_H

@@ -1,0 +1,210 @@
+// End-to-end tests of detect_symmetries() on scenes with exact ground truth,
+// and on their moved, rotated and scaled copies.
+
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
+
+#include "scenes.h"
+#include "test_util.h"
+
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+
+#include <gtest/gtest.h>
+
+namespace SD = CGAL::Symmetry_detection;
+namespace SDP = CGAL::Symmetry_detection::parameters;
+using sd_test::Mesh;
+typedef CGAL::Parallel_if_available_tag Par;
+
+namespace {
+
+std::vector<Eigen::Vector3d> points_of(const Mesh& m)
+{
+  std::vector<Eigen::Vector3d> out;
+  for(auto v : m.vertices())
+    out.emplace_back(m.point(v).x(), m.point(v).y(), m.point(v).z());
+  return out;
+}
+
+double diagonal(const Mesh& m)
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for(const Eigen::Vector3d& p : points_of(m)) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+// Mean distance between A p and T p over the points p (T or T^-1: a symmetry
+// and its inverse are the same; for T^-1 the points are mapped first).
+double point_error(const Eigen::Matrix4d& A, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points)
+{
+  double direct = 0, inverse = 0;
+  const Eigen::Matrix4d A_inv = A.inverse();
+  for(const Eigen::Vector3d& p : points) {
+    direct += ((A - T) * p.homogeneous()).head<3>().norm();
+    inverse += ((A_inv - T) * p.homogeneous()).head<3>().norm();
+  }
+  return std::min(direct, inverse) / points.size();
+}
+
+struct Copies_scene
+{
+  Mesh shape, mesh;
+  std::vector<Eigen::Matrix4d> placements;
+  // copy b's placement times copy a's inverse, and the source points (copy a)
+  std::vector<std::pair<Eigen::Matrix4d, std::vector<Eigen::Vector3d> > > truth;
+  Copies_scene(unsigned seed, const std::vector<Eigen::Matrix4d>& where) : shape(sd_test::blob(seed)), placements(where)
+  {
+    mesh = sd_test::copies(shape, placements);
+    for(std::size_t a = 0; a < placements.size(); ++a)
+      for(std::size_t b = a + 1; b < placements.size(); ++b)
+        truth.emplace_back(placements[b] * placements[a].inverse(),
+                           points_of(sd_test::transformed(shape, placements[a])));
+  }
+};
+
+std::vector<Eigen::Matrix4d> random_placements(unsigned seed, int n, bool scaled)
+{
+  sd_test::Random rnd(seed);
+  std::vector<Eigen::Matrix4d> out;
+  for(int k = 0; k < n; ++k)
+    out.push_back(sd_test::similarity(scaled ? std::exp(rnd.uniform(std::log(0.5), std::log(2.))) : 1.,
+                                      rnd.rotation(), Eigen::Vector3d(4. * k, rnd.uniform(-2, 2), rnd.uniform(-2, 2))));
+  return out;
+}
+
+std::vector<SD::Symmetry> detect(const Mesh& m, unsigned seed = 0)
+{
+  std::vector<SD::Symmetry> out;
+  SD::detect_symmetries<Par>(m, std::back_inserter(out), SDP::random_seed(seed));
+  return out;
+}
+
+// The true symmetries are the most-voted ones, each within `tolerance` of the
+// scene's diagonal (mean point error over the source copy).
+void expect_top_results_are(const std::vector<SD::Symmetry>& found, const Copies_scene& scene, const Eigen::Matrix4d& F,
+                            double tolerance)
+{
+  const double diag = diagonal(sd_test::transformed(scene.mesh, F));
+  ASSERT_GE(found.size(), scene.truth.size());
+  for(const auto& truth : scene.truth) {
+    const Eigen::Matrix4d T = F * truth.first * F.inverse();
+    std::vector<Eigen::Vector3d> source;
+    for(const Eigen::Vector3d& p : truth.second)
+      source.push_back((F * p.homogeneous()).head<3>());
+    double best = 1e300;
+    for(std::size_t k = 0; k < scene.truth.size(); ++k)
+      best = std::min(best, point_error(found[k].matrix, T, source));
+    EXPECT_LT(best / diag, tolerance) << "true symmetry\n" << T;
+  }
+}
+
+} // namespace
+
+TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
+{
+  const Copies_scene scene(41, random_placements(42, 3, false));
+  expect_top_results_are(detect(scene.mesh), scene, Eigen::Matrix4d::Identity(), 0.005);
+  sd_test::Random rnd(43);
+  const double scales[] = {1e-3, 0.2, 1., 30., 1e3};
+  for(double w : scales) {
+    const Eigen::Matrix4d F = sd_test::similarity(w, rnd.rotation(), rnd.in_ball(100. * 12.));
+    const auto found = detect(sd_test::transformed(scene.mesh, F));
+    expect_top_results_are(found, scene, F, 0.005);
+    for(std::size_t k = 0; k < 3; ++k)
+      EXPECT_NEAR(found[k].scale, 1., 0.02);
+  }
+}
+
+TEST(DetectSymmetries, MirrorPairIsOneReflection)
+{
+  sd_test::Random rnd(46);
+  for(int trial = 0; trial < 3; ++trial) {
+    const Eigen::Vector3d n = rnd.unit_vector();
+    const double d = 1.8 + trial;
+    Eigen::Matrix4d reflection = Eigen::Matrix4d::Identity();
+    reflection.topLeftCorner<3, 3>() -= 2. * n * n.transpose();
+    reflection.topRightCorner<3, 1>() = 2. * d * n;
+    const Mesh blob = sd_test::transformed(sd_test::blob(47 + trial), sd_test::rigid(rnd.rotation(), Eigen::Vector3d::Zero()));
+    Mesh mirrored = sd_test::transformed(blob, reflection);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(mirrored);
+    Mesh scene = blob;
+    scene.join(mirrored);
+    const auto found = detect(scene);
+    ASSERT_FALSE(found.empty());
+    EXPECT_EQ(found[0].kind, SD::Symmetry_kind::reflection);
+    EXPECT_GT(std::abs(found[0].plane_normal.dot(n)), std::cos(M_PI / 180.)) << "trial " << trial;
+    EXPECT_NEAR(std::abs(found[0].plane_point.dot(n)), d, 0.01 * diagonal(scene));
+    EXPECT_GT(found[0].area_rel, 0.9);
+  }
+}
+
+TEST(DetectSymmetries, RingOfEightCopiesGivesTheFourRotations)
+{
+  // 8 copies about an axis through c: rotations by k 45 degrees, k = 1..4
+  // (k and 8 - k are inverses).
+  sd_test::Random rnd(48);
+  const Eigen::Vector3d axis = rnd.unit_vector(), c = rnd.in_ball(10.);
+  const Eigen::Matrix4d base = sd_test::rigid(rnd.rotation(), c + axis.unitOrthogonal() * 4.);
+  std::vector<Eigen::Matrix4d> placements;
+  for(int k = 0; k < 8; ++k) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(k * M_PI / 4, axis).toRotationMatrix();
+    placements.push_back(sd_test::rigid(R, c - R * c) * base);
+  }
+  const Copies_scene scene(49, placements);
+  const auto found = detect(scene.mesh);
+  ASSERT_GE(found.size(), 4u);
+  for(int k = 1; k <= 4; ++k) {
+    bool seen = false;
+    for(std::size_t m = 0; m < std::min<std::size_t>(found.size(), 8); ++m)
+      seen |= found[m].kind == SD::Symmetry_kind::rotation && std::abs(found[m].angle - k * M_PI / 4) < M_PI / 180. &&
+              std::abs(found[m].axis_direction.dot(axis)) > std::cos(M_PI / 180.);
+    EXPECT_TRUE(seen) << "rotation by " << 45 * k << " degrees";
+  }
+}
+
+TEST(DetectSymmetries, AsymmetricShapeHasNoLargeSymmetry)
+{
+  // dense bumps: no bare piece of sphere is left to be partially symmetric
+  for(unsigned seed : {50u, 51u}) {
+    const auto found = detect(sd_test::blob(seed, 160, 80, 80));
+    for(const SD::Symmetry& s : found)
+      EXPECT_LT(s.area_rel, 0.2) << SD::to_string(s.kind) << " votes " << s.votes;
+  }
+}
+
+TEST(DetectSymmetries, DeterministicForSeedAndThreads)
+{
+  const Copies_scene scene(52, random_placements(53, 3, false));
+  std::vector<SD::Symmetry> a, b, c;
+  SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(a), SDP::random_seed(7));
+  SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(b), SDP::random_seed(7));
+  SD::detect_symmetries<CGAL::Sequential_tag>(scene.mesh, std::back_inserter(c), SDP::random_seed(7));
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
+  for(std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].matrix, b[k].matrix);
+    EXPECT_EQ(a[k].matrix, c[k].matrix);
+    EXPECT_EQ(a[k].region_faces, c[k].region_faces);
+  }
+}
+
+TEST(DetectSymmetries, CallbackReportsProgressAndCancels)
+{
+  const Mesh m = sd_test::blob(54, 64, 32);
+  std::vector<double> reported;
+  std::vector<SD::Symmetry> out;
+  SD::detect_symmetries(m, std::back_inserter(out), SDP::number_of_samples(300).callback(std::function<bool(double)>([&](double x) {
+    reported.push_back(x);
+    return true;
+  })));
+  ASSERT_FALSE(reported.empty());
+  EXPECT_EQ(reported.back(), 1.);
+  for(std::size_t k = 0; k + 1 < reported.size(); ++k)
+    EXPECT_LE(reported[k], reported[k + 1]);
+  std::vector<SD::Symmetry> cancelled;
+  SD::detect_symmetries(m, std::back_inserter(cancelled),
+                        SDP::number_of_samples(300).callback(std::function<bool(double)>([](double) { return false; })));
+  EXPECT_TRUE(cancelled.empty());
+}
