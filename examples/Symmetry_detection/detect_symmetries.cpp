@@ -315,7 +315,8 @@ int main(int argc, char** argv)
       << num(stats.kernel_size) << ", \"kernel_size_ratio\": 0.02, \"rigid_only\": " << (options.rigid ? "true" : "false")
       << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
       << (options.orbits ? "true" : "false") << ", \"umbilic_ratio\": 0.75, \"curvature_tolerance\": 0.15"
-      << ", \"alignment_tolerance\": 1, \"minimum_area_ratio\": 0.02, \"input_scale\": " << num(stats.scale) << "},\n";
+      << ", \"alignment_tolerance\": 1, \"minimum_area_ratio\": 0.02, \"input_scale\": " << num(stats.scale)
+      << ", \"reference_reflection\": " << matrix(stats.reference_reflection) << "},\n";
     j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"pairs\": " << stats.pairs
       << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters
       << ", \"threads\": " << threads << "},\n";

@@ -60,7 +60,7 @@ struct Symmetry
   /// the 4x4 matrix acting on homogeneous points of the input: \f$ q = A\,[p; 1] \f$
   Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
   /// log-vector \f$ (\omega, u, s) \f$ of `matrix` in the input's units (for an
-  /// orientation-reversing `matrix`, of `mirror * matrix`)
+  /// orientation-reversing `matrix`, of `Detection_statistics::reference_reflection * matrix`)
   Eigen::Matrix<double, 7, 1> log = Eigen::Matrix<double, 7, 1>::Zero();
   double scale = 1;            ///< the uniform scale of `matrix`
   std::size_t votes = 0;       ///< votes of its cluster (both orientations)

@@ -11,7 +11,9 @@
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 
+#include <chrono>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -33,6 +35,9 @@ struct Detection_statistics
   double scale = 0;                ///< the input's invariant length scale
   double bbox_diagonal = 0;        ///< diagonal of the input's bounding box
   double timings_ms[4] = {0, 0, 0, 0}; ///< sampling, pairing, clustering, extraction
+  /// the reference reflection of the mirrored copy (`Transformation_cloud::mirror`): the
+  /// `log` of an orientation-reversing `Symmetry` is that of `reference_reflection * matrix`
+  Eigen::Matrix4d reference_reflection = Eigen::Matrix4d::Identity();
 };
 
 /*!
@@ -108,6 +113,7 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   auto t2 = Clock::now();
   stats.timings_ms[1] = ms(t1, t2);
   stats.pairs = cloud.pairs_tested;
+  stats.reference_reflection = cloud.mirror;
   stats.transformations = cloud.transformations.size();
   if(!progress(0.5)) {
     if(statistics)
