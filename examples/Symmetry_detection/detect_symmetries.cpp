@@ -48,7 +48,7 @@ struct Options
 {
   std::string input, json;
   unsigned seed = 0;
-  std::size_t samples = 2000;
+  std::size_t samples = SD::parameters::defaults::number_of_samples;
   int threads = 0;
   bool reflections = true, orbits = true, rigid = false, quiet = false;
 };
@@ -312,10 +312,16 @@ int main(int argc, char** argv)
     j << "  \"parameters\": {\"seed\": " << options.seed << ", \"samples\": " << options.samples
       << ", \"alpha\": " << num(metric.alpha()) << ", \"beta\": " << num(metric.beta()) << ", \"gamma\": "
       << num(metric.gamma()) << ", \"epsilon\": " << num(metric.epsilon()) << ", \"kernel_size\": "
-      << num(stats.kernel_size) << ", \"kernel_size_ratio\": 0.02, \"rigid_only\": " << (options.rigid ? "true" : "false")
+      << num(stats.kernel_size) << ", \"kernel_size_ratio\": " << num(SD::parameters::defaults::kernel_size_ratio)
+      << ", \"rigid_only\": " << (options.rigid ? "true" : "false")
       << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
-      << (options.orbits ? "true" : "false") << ", \"umbilic_ratio\": 0.75, \"curvature_tolerance\": 0.15"
-      << ", \"alignment_tolerance\": 1, \"minimum_area_ratio\": 0.02, \"input_scale\": " << num(stats.scale)
+      << (options.orbits ? "true" : "false") << ", \"umbilic_ratio\": " << num(SD::parameters::defaults::umbilic_ratio)
+      << ", \"flatness_threshold\": " << num(SD::parameters::defaults::flatness_threshold)
+      << ", \"number_of_neighbors\": " << SD::parameters::defaults::number_of_neighbors
+      << ", \"curvature_tolerance\": " << num(SD::parameters::defaults::curvature_tolerance)
+      << ", \"alignment_tolerance\": " << num(SD::parameters::defaults::alignment_tolerance)
+      << ", \"minimum_area_ratio\": " << num(SD::parameters::defaults::minimum_area_ratio)
+      << ", \"input_scale\": " << num(stats.scale)
       << ", \"reference_reflection\": " << matrix(stats.reference_reflection) << "},\n";
     j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"pairs\": " << stats.pairs
       << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters

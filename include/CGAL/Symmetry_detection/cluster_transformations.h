@@ -141,8 +141,8 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef Eigen::Matrix<double, 7, 1> Log;
-  const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), 0.02);
-  const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), 2000);
+  const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), parameters::defaults::kernel_size_ratio);
+  const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), parameters::defaults::number_of_seeds);
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
   if(!(ratio > 0 && ratio <= 1) || n_seeds == 0)
     throw std::invalid_argument("cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");

@@ -87,8 +87,8 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   typedef std::chrono::steady_clock Clock;
   const std::function<bool(double)> callback =
       choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
-  const double minimum_area = choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), 0.02);
-  const std::size_t maximum = choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetries), 30);
+  const double minimum_area = choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), parameters::defaults::minimum_area_ratio);
+  const std::size_t maximum = choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetries), parameters::defaults::maximum_number_of_symmetries);
   const bool rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, mesh));

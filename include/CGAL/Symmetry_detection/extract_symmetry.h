@@ -4,10 +4,7 @@
 #ifndef CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
 #define CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
 
-#include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/Symmetry_detection/Symmetry.h>
-#include <CGAL/Symmetry_detection/cluster_transformations.h>
-#include <CGAL/Symmetry_detection/pair_samples.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -19,6 +16,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <utility>

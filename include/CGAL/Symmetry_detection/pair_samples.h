@@ -142,8 +142,8 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
   const bool rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
   const bool reflections = choose_parameter(get_parameter(np, internal_np::reflections), true);
-  const double curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), 0.15);
-  const double alignment_tolerance = choose_parameter(get_parameter(np, internal_np::alignment_tolerance), 1.0);
+  const double curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), parameters::defaults::curvature_tolerance);
+  const double alignment_tolerance = choose_parameter(get_parameter(np, internal_np::alignment_tolerance), parameters::defaults::alignment_tolerance);
   if(!(curvature_tolerance > 0) || !(alignment_tolerance > 0))
     throw std::invalid_argument("pair_samples: tolerances must be positive");
   if(!(samples.scale > 0) || samples.support.empty())

@@ -7,6 +7,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <cstddef>
+
 namespace CGAL {
 namespace Symmetry_detection {
 
@@ -39,6 +41,21 @@ The functions of `CGAL::parameters` are also available in this namespace.
 namespace parameters {
 
 using namespace CGAL::parameters;
+
+/// The default values of the package's parameters, in one place (the
+/// command-line program reports them from here).
+namespace defaults {
+constexpr std::size_t number_of_samples = 2000;   ///< `number_of_samples`
+constexpr std::size_t number_of_neighbors = 32;   ///< `number_of_neighbors`
+constexpr double umbilic_ratio = 0.75;            ///< `umbilic_ratio`
+constexpr double flatness_threshold = 0.05;       ///< `flatness_threshold`
+constexpr double curvature_tolerance = 0.15;      ///< `curvature_tolerance`
+constexpr double alignment_tolerance = 1.0;       ///< `alignment_tolerance`
+constexpr double kernel_size_ratio = 0.02;        ///< `kernel_size_ratio`
+constexpr std::size_t number_of_seeds = 2000;     ///< `number_of_seeds`
+constexpr double minimum_area_ratio = 0.02;       ///< `minimum_area_ratio`
+constexpr std::size_t maximum_number_of_symmetries = 30; ///< `maximum_number_of_symmetries`
+} // namespace defaults
 
 /// \cond SKIP_IN_MANUAL
 #define CGAL_SYMMETRY_DETECTION_PARAMETER(NAME)                                                        \

@@ -76,13 +76,13 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
 
-  const std::size_t n_samples = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_samples), 2000);
+  const std::size_t n_samples = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_samples), parameters::defaults::number_of_samples);
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  const std::size_t n_neighbors = choose_parameter(get_parameter(np, internal_np::number_of_neighbors), 32);
+  const std::size_t n_neighbors = choose_parameter(get_parameter(np, internal_np::number_of_neighbors), parameters::defaults::number_of_neighbors);
   const std::size_t degree_fitting = choose_parameter(get_parameter(np, CGAL::internal_np::degree_fitting), 2);
   const std::size_t degree_monge = choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), 2);
-  const double umbilic_ratio = choose_parameter(get_parameter(np, internal_np::umbilic_ratio), 0.75);
-  const double flatness = choose_parameter(get_parameter(np, internal_np::flatness_threshold), 0.05);
+  const double umbilic_ratio = choose_parameter(get_parameter(np, internal_np::umbilic_ratio), parameters::defaults::umbilic_ratio);
+  const double flatness = choose_parameter(get_parameter(np, internal_np::flatness_threshold), parameters::defaults::flatness_threshold);
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, mesh));
 
