@@ -19,6 +19,8 @@
 #include <CGAL/tags.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -93,6 +95,50 @@ struct Vote_index
   }
 };
 
+// Seeds from the most populated cells of a grid of size `cell` over
+// rotation-invariant features of the votes (angle, translation along the
+// axis, distance of the axis, |log-scale|; for small rotations the length of
+// the translation), so that moving the input keeps the seeds. A cell of c
+// votes gives min(8, max(1, c / 8)) of them (strided in vote order), most
+// populated cells first, until `count`.
+template <class Logs, class Metric>
+std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::size_t>& ids, const Metric& metric,
+                                       double cell, std::size_t count)
+{
+  typedef std::array<long long, 4> Key;
+  std::map<Key, std::vector<std::size_t> > cells;
+  const double a = std::sqrt(metric.alpha()), b = std::sqrt(metric.beta()), g = std::sqrt(metric.gamma());
+  auto bin = [cell](double x) { return static_cast<long long>(std::floor(x / cell)); };
+  for(std::size_t id : ids) {
+    const auto& l = logs[id];
+    const Eigen::Vector3d omega = l.template head<3>(), u = l.template segment<3>(3);
+    const double n = omega.norm(), s = std::abs(l[6]);
+    Key key;
+    if(a * n < cell) {
+      key = {-1, bin(b * u.norm()), 0, bin(g * s)};
+    } else {
+      const double along = omega.dot(u) / n;
+      key = {bin(a * n), bin(b * std::abs(along)), bin(b * (u - along * omega / n).norm()), bin(g * s)};
+    }
+    cells[key].push_back(id);
+  }
+  std::vector<const std::vector<std::size_t>*> ranked;
+  for(const auto& c : cells)
+    ranked.push_back(&c.second);
+  std::stable_sort(ranked.begin(), ranked.end(), [](const std::vector<std::size_t>* x, const std::vector<std::size_t>* y) {
+    return x->size() != y->size() ? x->size() > y->size() : x->front() < y->front();
+  });
+  std::vector<std::size_t> seeds;
+  for(std::size_t k = 0; k < ranked.size() && seeds.size() < count; ++k) {
+    const std::vector<std::size_t>& votes = *ranked[k];
+    const std::size_t take = (std::min<std::size_t>)(8, (std::max<std::size_t>)(1, votes.size() / 8));
+    for(std::size_t j = 0; j < take && seeds.size() < count; ++j)
+      seeds.push_back(votes[j * votes.size() / take]);
+  }
+  std::sort(seeds.begin(), seeds.end());
+  return seeds;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -107,7 +153,12 @@ The kernel is a Gaussian of the metric's (squared) distance,
 \f$ K = \exp(-d / 2\sigma^2) \f$, with
 \f$ \sigma \f$ = `kernel_size_ratio` times the mean distance between random
 pairs of votes (the paper's automatic calibration, in \f$ [0.01, 0.1] \f$).
-Seeds are a random subset of the votes; each climbs to its mode, modes
+Seeds are taken from the most populated cells of a grid of size
+\f$ 2\sigma \f$ over rotation-invariant features of the votes (angle,
+translation along the axis, distance of the axis, log-scale; the length of
+small rotations' translation), so that a small cluster among many noisy votes
+is not missed and moving the input keeps the seeds; each climbs to its mode
+(on an evenly strided subset of at most 100,000 votes), modes
 closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
 identity are dropped (nearby samples of one part vote for it), and every vote
 joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
@@ -177,7 +228,14 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
         ids.push_back(k);
     if(ids.empty())
       continue;
-    const internal::Vote_index index(logs, ids, sqrt_alpha);
+    // the modes are climbed on an evenly strided subset of at most 100,000
+    // votes (the density's shape does not need more; cost is linear in it);
+    // every vote then joins its mode
+    std::vector<std::size_t> climb_ids;
+    const std::size_t stride = (ids.size() + 99999) / 100000;
+    for(std::size_t k = 0; k < ids.size(); k += stride)
+      climb_ids.push_back(ids[k]);
+    const internal::Vote_index index(logs, climb_ids, sqrt_alpha);
 
     // the vote y or -y, whichever is nearer to x, and its distance
     auto oriented = [&](const Log& x, const Log& y, double& d) {
@@ -202,11 +260,9 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
       return density > 0 ? Log(mean / density) : x;
     };
 
-    // seeds: a seeded random subset, climbed independently (in parallel)
-    std::vector<std::size_t> seeds = ids;
-    for(std::size_t k = 0; k + 1 < seeds.size() && k < n_seeds; ++k)
-      std::swap(seeds[k], seeds[k + rng.index(seeds.size() - k)]);
-    seeds.resize((std::min)(seeds.size(), n_seeds));
+    // seeds from the densest cells of a grid of size 2 sigma over invariant
+    // features: random seeds would miss a small cluster among 10^5 noisy votes
+    const std::vector<std::size_t> seeds = internal::densest_cells(logs, climb_ids, metric, 2. * sigma, n_seeds);
     std::vector<Log> modes(seeds.size());
     std::vector<double> densities(seeds.size(), 0.);
     std::vector<std::size_t> slots(seeds.size());

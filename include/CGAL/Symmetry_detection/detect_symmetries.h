@@ -11,6 +11,8 @@
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 
+#include <CGAL/for_each.h>
+
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -38,6 +40,9 @@ struct Detection_statistics
   /// the reference reflection of the mirrored copy (`Transformation_cloud::mirror`): the
   /// `log` of an orientation-reversing `Symmetry` is that of `reference_reflection * matrix`
   Eigen::Matrix4d reference_reflection = Eigen::Matrix4d::Identity();
+  /// the similarity to the normalised coordinates the votes live in
+  /// (`Transformation_cloud::normalization`): centroid at the origin, invariant scale 1
+  Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
 };
 
 /*!
@@ -114,14 +119,20 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   stats.timings_ms[1] = ms(t1, t2);
   stats.pairs = cloud.pairs_tested;
   stats.reference_reflection = cloud.mirror;
+  stats.normalization = cloud.normalization;
   stats.transformations = cloud.transformations.size();
   if(!progress(0.5)) {
     if(statistics)
       *statistics = stats;
     return out;
   }
-  const std::vector<Cluster> clusters =
-      cluster_transformations<ConcurrencyTag>(cloud, np, Adjoint_invariant_metric<>(), &stats.kernel_size);
+  // Votes carry about 0.1 rad of frame noise: with the paper's tiny epsilon, a
+  // noisy vote of a translation is a small rotation whose translation across
+  // its axis does not count, and translations would not separate. The input
+  // is centred and scaled first, so only rotations of the frame remain, and
+  // under those the metric is invariant for any epsilon.
+  const Adjoint_invariant_metric<> metric(1., 1., 10., parameters::defaults::clustering_epsilon);
+  const std::vector<Cluster> clusters = cluster_transformations<ConcurrencyTag>(cloud, np, metric, &stats.kernel_size);
   auto t3 = Clock::now();
   stats.timings_ms[2] = ms(t2, t3);
   stats.clusters = clusters.size();
@@ -156,11 +167,9 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
     return (std::min)(d, d_inv) / probes.size() < 2. * tolerance;
   };
 
-  std::vector<Symmetry> found;
-  for(std::size_t c = 0; c < clusters.size() && c < maximum; ++c) {
-    if(!progress(0.7 + 0.3 * c / (std::min)(clusters.size(), maximum)))
-      break;
-    const Cluster& cluster = clusters[c];
+  // each mode is extracted independently (in parallel, in chunks between
+  // progress reports); duplicates are then merged in mode order
+  auto extract = [&](const Cluster& cluster, Symmetry& s) {
     const Eigen::Matrix4d A = lie.exp(cluster.center);
     Eigen::Matrix4d T = N_inv * (cluster.mirrored ? Eigen::Matrix4d(N * cloud.mirror * N_inv * A) : A) * N;
     // seeds: the faces of the votes' sources (targets for votes of T^-1)
@@ -175,7 +184,6 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
       T = internal::refine(surface, T, internal::region_points(surface, region), cloud.mirror, !rigid_only, 5);
       region = internal::grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
-    Symmetry s;
     s.matrix = T;
     s.votes = cluster.members.size();
     s.region_faces = region;
@@ -183,20 +191,44 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
       s.region_area += surface.area(f);
     s.area_rel = s.region_area / surface.total_area();
     if(s.area_rel < minimum_area)
-      continue;
+      return false;
     s.rms_error = internal::rms_distance(surface, T, internal::region_points(surface, region));
     s.rms_error_rel = stats.bbox_diagonal > 0 ? s.rms_error / stats.bbox_diagonal : 0.;
     internal::classify(s, samples.scale);
     const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
     s.log = lie.log(improper ? Eigen::Matrix4d(cloud.mirror * T) : T);
+    return true;
+  };
+  const std::size_t n_modes = (std::min)(clusters.size(), maximum);
+  std::vector<Symmetry> candidates(n_modes);
+  std::vector<char> kept(n_modes, 0);
+  const std::size_t chunk = 8;
+  bool cancelled = false;
+  for(std::size_t begin = 0; begin < n_modes && !cancelled; begin += chunk) {
+    if(!progress(0.7 + 0.3 * begin / n_modes)) {
+      cancelled = true;
+      break;
+    }
+    std::vector<std::size_t> slots;
+    for(std::size_t c = begin; c < (std::min)(n_modes, begin + chunk); ++c)
+      slots.push_back(c);
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t c) {
+      kept[c] = extract(clusters[c], candidates[c]) ? 1 : 0;
+      return true;
+    });
+  }
+  std::vector<Symmetry> found;
+  for(std::size_t c = 0; c < n_modes && !cancelled; ++c) {
+    if(!kept[c])
+      continue;
     bool duplicate = false;
-    for(Symmetry& kept : found)
-      if(same(kept.matrix, s.matrix)) {
+    for(Symmetry& k : found)
+      if(same(k.matrix, candidates[c].matrix)) {
         duplicate = true;
         break;
       }
     if(!duplicate)
-      found.push_back(std::move(s));
+      found.push_back(std::move(candidates[c]));
   }
   std::stable_sort(found.begin(), found.end(), [](const Symmetry& a, const Symmetry& b) { return a.votes > b.votes; });
   stats.timings_ms[3] = ms(t3, Clock::now());

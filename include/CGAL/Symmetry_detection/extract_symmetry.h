@@ -9,12 +9,18 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <Eigen/Geometry>
+
+#include <boost/tuple/tuple.hpp>
 
 #include <algorithm>
 #include <deque>
@@ -37,6 +43,10 @@ public:
   typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
+  typedef boost::tuple<Kernel::Point_3, std::size_t> Centroid_entry;
+  typedef CGAL::Search_traits_adapter<Centroid_entry, CGAL::Nth_of_tuple_property_map<0, Centroid_entry>,
+                                      CGAL::Search_traits_3<Kernel> > Centroid_traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Centroid_traits> Centroid_search;
 
   template <class PolygonMesh, class VertexPointMap>
   Surface_index(const PolygonMesh& input, VertexPointMap vpm)
@@ -72,6 +82,11 @@ public:
     m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
     m_tree.build();
     m_tree.accelerate_distance_queries();
+    std::vector<Centroid_entry> entries;
+    for(std::size_t f = 0; f < m_centroids.size(); ++f)
+      entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
+    m_centroid_tree.insert(entries.begin(), entries.end());
+    m_centroid_tree.build();
   }
 
   std::size_t number_of_faces() const { return m_centroids.size(); }
@@ -87,6 +102,19 @@ public:
     return {Eigen::Vector3d(hit.first.x(), hit.first.y(), hit.first.z()), static_cast<std::size_t>(hit.second.idx())};
   }
 
+  // the face whose centroid is nearest to p, and the distance from p to its
+  // plane: the distance to the surface up to O(h^2 k) for faces of size h, at
+  // a fraction of the cost of an exact closest-point query
+  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p) const
+  {
+    Centroid_search search(m_centroid_tree, Kernel::Point_3(p.x(), p.y(), p.z()), 1);
+    const std::size_t f = boost::get<1>(search.begin()->first);
+    const double along = (p - m_centroids[f]).dot(m_normals[f]);
+    const double across2 = (std::max)(0., search.begin()->second - along * along);
+    // beyond the face (a coarse mesh, or an edge): the centroid distance bounds it
+    return {across2 <= m_areas[f] ? std::abs(along) : std::sqrt(search.begin()->second), f};
+  }
+
   template <class F>
   void for_each_neighbor(std::size_t f, F&& visit) const
   {
@@ -100,13 +128,15 @@ public:
 private:
   Mesh m_mesh;
   Tree m_tree;
+  Centroid_search::Tree m_centroid_tree;
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
   double m_total_area = 0;
 };
 
 // Faces reachable from the seeds whose centroid T maps within `tolerance` of
-// the surface, with the mapped normal agreeing with the surface's there.
+// the surface (`Surface_index::near_face()`), with the mapped normal agreeing
+// with the surface's there.
 inline std::vector<std::size_t> grow_region(const Surface_index& surface, const Eigen::Matrix4d& T,
                                             const std::vector<std::size_t>& seeds, double tolerance)
 {
@@ -120,9 +150,9 @@ inline std::vector<std::size_t> grow_region(const Surface_index& surface, const 
     if(state[f])
       return;
     const Eigen::Vector3d q = (T * surface.centroid(f).homogeneous()).head<3>();
-    const auto hit = surface.closest(q);
+    const auto hit = surface.near_face(q);
     const Eigen::Vector3d n = (normal_map * surface.normal(f)).normalized();
-    const bool ok = (hit.first - q).norm() <= tolerance && n.dot(surface.normal(hit.second)) > 0.5;
+    const bool ok = hit.first <= tolerance && n.dot(surface.normal(hit.second)) > 0.5;
     state[f] = ok ? 1 : 2;
     if(ok) {
       region.push_back(f);

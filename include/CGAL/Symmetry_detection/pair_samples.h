@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <utility>
 #include <stdexcept>
@@ -75,20 +76,21 @@ typedef CGAL::Orthogonal_k_neighbor_search<Pairing_search_traits> Pairing_search
 
 inline Pairing_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
-// Mean distance from the patch points mapped by A to the support, with an
-// early exit once the mean cannot be below the threshold any more.
-inline bool patches_align(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A,
+// Mean distance from the patch points mapped by A to the support, or infinity
+// as soon as the mean cannot be below the threshold any more (early exit).
+inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A,
                           const Pairing_search::Tree& tree, double threshold)
 {
-  double budget = threshold * static_cast<double>(patch.size());
+  const double budget = threshold * static_cast<double>(patch.size());
+  double sum = 0;
   for(const Eigen::Vector3d& q : patch) {
     const Eigen::Vector3d mapped = A.topLeftCorner<3, 3>() * q + A.topRightCorner<3, 1>();
     Pairing_search search(tree, to_point(mapped), 1);
-    budget -= std::sqrt(search.begin()->second);
-    if(budget < 0)
-      return false;
+    sum += std::sqrt(search.begin()->second);
+    if(sum > budget)
+      return std::numeric_limits<double>::infinity();
   }
-  return true;
+  return patch.empty() ? 0. : sum / static_cast<double>(patch.size());
 }
 
 } // namespace internal
@@ -150,6 +152,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     throw std::invalid_argument("pair_samples: the sample set has no scale or support (use sample_surface())");
 
   Transformation_cloud cloud;
+  const double translation_snap_angle = 0.3; // radians
   const std::vector<Sample>& P = samples.samples;
   const std::size_t n = P.size();
   const double scale = samples.scale;
@@ -266,10 +269,25 @@ Transformation_cloud pair_samples(const Sample_set& samples,
           A.topRightCorner<3, 1>() = pb - w * R * pa;
           // the symmetry of the input itself (M A for a mirrored pair) must map
           // the source patch onto the surface
-          const Eigen::Matrix4d symmetry_normalised = mirrored ? Eigen::Matrix4d(mirror_normalised * A) : A;
-          if(!internal::patches_align(patches[i], symmetry_normalised, tree, alignment_tolerance * spacing)) {
+          Eigen::Matrix4d symmetry_normalised = mirrored ? Eigen::Matrix4d(mirror_normalised * A) : A;
+          const double error = internal::patch_error(patches[i], symmetry_normalised, tree, alignment_tolerance * spacing);
+          if(!(error <= alignment_tolerance * spacing)) {
             ++counts[slot].alignment;
             continue;
+          }
+          // Principal directions are noisy (often 0.1 rad), and the invariant
+          // metric ignores the translation of a small rotation across its
+          // axis: noisy votes of a translation would not cluster. A direct
+          // pair whose rotation is small votes as the pure translation when
+          // that aligns the patches too (the simpler model; a true rotation
+          // this small would tilt the far patch points off the surface).
+          if(!mirrored && w == 1. && R.trace() > 1. + 2. * std::cos(translation_snap_angle)) {
+            Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
+            shift.topRightCorner<3, 1>() = pb - pa;
+            if(internal::patch_error(patches[i], shift, tree, alignment_tolerance * spacing) <= alignment_tolerance * spacing) {
+              A = shift;
+              symmetry_normalised = shift;
+            }
           }
           Transformation t;
           t.log = lie.log(A);

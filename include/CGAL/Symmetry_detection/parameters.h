@@ -53,6 +53,8 @@ constexpr double curvature_tolerance = 0.15;      ///< `curvature_tolerance`
 constexpr double alignment_tolerance = 1.0;       ///< `alignment_tolerance`
 constexpr double kernel_size_ratio = 0.02;        ///< `kernel_size_ratio`
 constexpr std::size_t number_of_seeds = 2000;     ///< `number_of_seeds`
+/// regulariser \f$ \varepsilon \f$ of the metric `detect_symmetries()` clusters with (radians)
+constexpr double clustering_epsilon = 0.02;
 constexpr double minimum_area_ratio = 0.02;       ///< `minimum_area_ratio`
 constexpr std::size_t maximum_number_of_symmetries = 30; ///< `maximum_number_of_symmetries`
 } // namespace defaults
