@@ -5,3 +5,11 @@ target_link_libraries(benchmark_core PRIVATE benchmark::benchmark)
 add_executable(benchmark_stages benchmark_stages.cpp)
 sd_program(benchmark_stages)
 target_include_directories(benchmark_stages PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
+
+# the manual's figure of the voting cloud of a rotational orbit
+add_executable(orbit_figure orbit_figure.cpp)
+sd_program(orbit_figure)
+
+add_executable(benchmark_pipeline benchmark_pipeline.cpp)
+sd_program(benchmark_pipeline)
+target_include_directories(benchmark_pipeline PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)

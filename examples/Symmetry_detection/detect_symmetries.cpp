@@ -7,7 +7,7 @@
 //
 // With no INPUT it runs on a built-in scene and says which.
 
-#include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/detect_orbits.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -273,6 +273,12 @@ int main(int argc, char** argv)
                                                                               .random_seed(options.seed)
                                                                               .callback(progress)));
     SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
+    std::vector<SD::Orbit> orbits;
+    const auto orbits_start = std::chrono::steady_clock::now();
+    if(options.orbits)
+      SD::find_orbits(symmetries, stats, std::back_inserter(orbits), CGAL::parameters::random_seed(options.seed));
+    const double orbits_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - orbits_start).count();
     if(!options.quiet && isatty_stderr())
       std::fprintf(stderr, "\n");
     const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -300,6 +306,27 @@ int main(int argc, char** argv)
     }
     if(symmetries.empty())
       std::printf("no symmetry found\n");
+    if(options.orbits) {
+      std::printf("%3s  %-13s %3s %6s %6s  %s\n", "id", "orbit", "dim", "order", "votes", "generator / members");
+      for(std::size_t k = 0; k < orbits.size(); ++k) {
+        const SD::Orbit& o = orbits[k];
+        char geometry[200] = "";
+        if(o.kind == SD::Orbit_kind::rotational || o.kind == SD::Orbit_kind::helical)
+          std::snprintf(geometry, sizeof geometry, "axis d=(%.3f %.3f %.3f) through (%.3g %.3g %.3g), %s%.2f deg",
+                        o.axis_direction.x(), o.axis_direction.y(), o.axis_direction.z(), o.axis_point.x(),
+                        o.axis_point.y(), o.axis_point.z(), o.continuous ? "continuous, " : "", o.angle * 180 / M_PI);
+        else
+          std::snprintf(geometry, sizeof geometry, "step (%.3g %.3g %.3g)%s", o.step.x(), o.step.y(), o.step.z(),
+                        o.dimension > 1 ? " and more" : "");
+        std::string members;
+        for(std::size_t m : o.members)
+          members += (members.empty() ? "" : ",") + std::to_string(m);
+        std::printf("%3zu  %-13s %3zu %6s %6zu  %s; members %s\n", k, SD::to_string(o.kind).c_str(), o.dimension,
+                    o.continuous ? "-" : std::to_string(o.order).c_str(), o.votes, geometry, members.c_str());
+      }
+      if(orbits.empty())
+        std::printf("no orbit found\n");
+    }
 
     if(options.json.empty())
       return 0;
@@ -311,7 +338,7 @@ int main(int argc, char** argv)
       << "},\n";
     j << "  \"parameters\": {\"seed\": " << options.seed << ", \"samples\": " << options.samples
       << ", \"alpha\": " << num(metric.alpha()) << ", \"beta\": " << num(metric.beta()) << ", \"gamma\": "
-      << num(metric.gamma()) << ", \"epsilon\": " << num(metric.epsilon()) << ", \"kernel_size\": "
+      << num(metric.gamma()) << ", \"epsilon\": " << num(SD::parameters::defaults::clustering_epsilon) << ", \"kernel_size\": "
       << num(stats.kernel_size) << ", \"kernel_size_ratio\": " << num(SD::parameters::defaults::kernel_size_ratio)
       << ", \"rigid_only\": " << (options.rigid ? "true" : "false")
       << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
@@ -327,7 +354,7 @@ int main(int argc, char** argv)
       << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters
       << ", \"threads\": " << threads << "},\n";
     j << "  \"timings_ms\": {\"sampling\": " << num(stats.timings_ms[0]) << ", \"pairing\": " << num(stats.timings_ms[1])
-      << ", \"clustering\": " << num(stats.timings_ms[2]) << ", \"orbits\": 0, \"extraction\": "
+      << ", \"clustering\": " << num(stats.timings_ms[2]) << ", \"orbits\": " << num(orbits_ms) << ", \"extraction\": "
       << num(stats.timings_ms[3]) << ", \"total\": " << num(total_ms) << "},\n";
     j << "  \"symmetries\": [";
     for(std::size_t k = 0; k < symmetries.size(); ++k) {
@@ -349,7 +376,30 @@ int main(int argc, char** argv)
         j << ", \"vector\": " << vec(s.vector);
       j << "}";
     }
-    j << (symmetries.empty() ? "" : "\n  ") << "],\n  \"orbits\": []\n}\n";
+    j << (symmetries.empty() ? "" : "\n  ") << "],\n  \"orbits\": [";
+    for(std::size_t k = 0; k < orbits.size(); ++k) {
+      const SD::Orbit& o = orbits[k];
+      j << (k ? ",\n" : "\n") << "    {\"id\": " << k << ", \"kind\": " << quoted(SD::to_string(o.kind))
+        << ", \"dimension\": " << o.dimension << ", \"generators\": [";
+      for(std::size_t g = 0; g < o.generators.size(); ++g)
+        j << (g ? ", " : "") << matrix(o.generators[g]);
+      j << "], \"order\": " << (o.continuous ? std::string("null") : std::to_string(o.order))
+        << ", \"continuous\": " << (o.continuous ? "true" : "false") << ", \"members\": [";
+      for(std::size_t m = 0; m < o.members.size(); ++m)
+        j << (m ? ", " : "") << o.members[m];
+      j << "], \"coefficients\": [";
+      for(std::size_t m = 0; m < o.coefficients.size(); ++m) {
+        j << (m ? ", [" : "[");
+        for(std::size_t c = 0; c < o.coefficients[m].size(); ++c)
+          j << (c ? ", " : "") << o.coefficients[m][c];
+        j << "]";
+      }
+      j << "], \"votes\": " << o.votes << ", \"angle_deg\": " << num(o.angle * 180 / M_PI);
+      if(o.kind == SD::Orbit_kind::rotational || o.kind == SD::Orbit_kind::helical)
+        j << ", \"axis\": {\"point\": " << vec(o.axis_point) << ", \"direction\": " << vec(o.axis_direction) << "}";
+      j << ", \"step\": " << vec(o.step) << "}";
+    }
+    j << (orbits.empty() ? "" : "\n  ") << "]\n}\n";
     if(options.json == "-") {
       std::cout << j.str();
     } else {

@@ -20,5 +20,8 @@
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
 #include <CGAL/Symmetry_detection/Symmetry.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/Orbit.h>
+#include <CGAL/Symmetry_detection/Orbit_ransac.h>
+#include <CGAL/Symmetry_detection/detect_orbits.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

@@ -27,3 +27,5 @@ if(TARGET detect_symmetries)
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:detect_symmetries> -DWORK=${CMAKE_BINARY_DIR}
                    -P ${CMAKE_SOURCE_DIR}/cmake/test_cli_default.cmake)
 endif()
+
+sd_test(test_orbits test_orbits.cpp)

@@ -6,11 +6,13 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <functional>
 #include <random>
 #include <utility>
+#include <algorithm>
 #include <vector>
 
 namespace sd_test {
@@ -125,6 +127,85 @@ inline Mesh copies(const Mesh& shape, const std::vector<Eigen::Matrix4d>& placem
     }
   }
   return m;
+}
+
+
+// ---- orbit scenes -----------------------------------------------------------
+
+// A closed surface of revolution-like shape: a sphere whose radius at polar
+// angle phi (from -pi/2 to pi/2) and azimuth theta is radius(phi, theta).
+inline Mesh star_shaped(const std::function<double(double, double)>& radius, int nu = 144, int nv = 72)
+{
+  Mesh m = sphere(1., nu, nv);
+  for(auto v : m.vertices()) {
+    const K::Point_3& p = m.point(v);
+    const Eigen::Vector3d x(p.x(), p.y(), p.z());
+    const double phi = std::asin(std::max(-1., std::min(1., x.z()))), theta = std::atan2(x.y(), x.x());
+    const double r = radius(phi, theta);
+    m.point(v) = K::Point_3(r * x.x(), r * x.y(), r * x.z());
+  }
+  return m;
+}
+
+// A vase about z: a surface of revolution with an asymmetric profile (no
+// mirror plane orthogonal to z).
+inline Mesh vase(int nu = 144, int nv = 72)
+{
+  return star_shaped([](double phi, double) { return 1. + 0.25 * std::sin(2. * phi + 0.6) + 0.1 * std::sin(5. * phi); },
+                     nu, nv);
+}
+
+// A gear about z with `teeth` asymmetric (saw-like) teeth on an egg-shaped
+// body: rotational symmetry of order `teeth` and no other.
+inline Mesh gear(int teeth, int nu = 288, int nv = 72)
+{
+  return star_shaped(
+      [teeth](double phi, double theta) {
+        const double c = std::cos(phi), x = teeth * theta / (2 * M_PI);
+        const double saw = x - std::floor(x); // in [0, 1): a tooth rises slowly and drops fast
+        const double tooth = std::pow(std::sin(M_PI * std::pow(saw, 0.6)), 2.);
+        return 1. + 0.2 * std::sin(phi) + 0.15 * c * c * tooth;
+      },
+      nu, nv);
+}
+
+// Rotation by `angle` about the line through c with direction a, followed by
+// a translation by `pitch` along a.
+inline Eigen::Matrix4d screw(const Eigen::Vector3d& a, const Eigen::Vector3d& c, double angle, double pitch)
+{
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, a.normalized()).toRotationMatrix();
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = R;
+  T.topRightCorner<3, 1>() = c - R * c + pitch * a.normalized();
+  return T;
+}
+
+inline Eigen::Matrix4d translation(const Eigen::Vector3d& t)
+{
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topRightCorner<3, 1>() = t;
+  return T;
+}
+
+// Placements G^k * base, k = 0..n-1.
+inline std::vector<Eigen::Matrix4d> powers(const Eigen::Matrix4d& G, int n, const Eigen::Matrix4d& base)
+{
+  std::vector<Eigen::Matrix4d> out;
+  Eigen::Matrix4d P = base;
+  for(int k = 0; k < n; ++k, P = G * P)
+    out.push_back(P);
+  return out;
+}
+
+// Placements a^i b^j * base on an n_a x n_b grid.
+inline std::vector<Eigen::Matrix4d> grid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n_a, int n_b,
+                                         const Eigen::Matrix4d& base)
+{
+  std::vector<Eigen::Matrix4d> out;
+  for(int i = 0; i < n_a; ++i)
+    for(int j = 0; j < n_b; ++j)
+      out.push_back(translation(i * a + j * b) * base);
+  return out;
 }
 
 } // namespace sd_test

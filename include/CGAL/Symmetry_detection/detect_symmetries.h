@@ -59,7 +59,8 @@ agreeing normals), the transformation is refined on it (ICP, keeping a
 reflection a reflection) and the region regrown; the RMS error and area are
 measured there. Symmetries whose region covers less than `minimum_area_ratio`
 of the surface are dropped, and duplicates (the same transformation or its
-inverse, found twice) merged. Every threshold is relative to the input's
+inverse, found twice) merged: their votes add up, and the extraction with the
+larger region is kept. Every threshold is relative to the input's
 invariant scale, so moving, rotating or scaling the input gives the same
 symmetries, conjugated.
 
@@ -184,6 +185,16 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
       T = internal::refine(surface, T, internal::region_points(surface, region), cloud.mirror, !rigid_only, 5);
       region = internal::grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
+    // refinement may pull a weak mode to the identity, which holds everywhere
+    // and is no symmetry: it must move its region by a tenth of the scale
+    {
+      const std::vector<Eigen::Vector3d> points = internal::region_points(surface, region);
+      double moved = 0;
+      for(const Eigen::Vector3d& p : points)
+        moved += ((T * p.homogeneous()).head<3>() - p).norm();
+      if(points.empty() || moved < 0.1 * samples.scale * static_cast<double>(points.size()))
+        return false;
+    }
     s.matrix = T;
     s.votes = cluster.members.size();
     s.region_faces = region;
@@ -221,10 +232,15 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   for(std::size_t c = 0; c < n_modes && !cancelled; ++c) {
     if(!kept[c])
       continue;
+    // a duplicate adds its votes; the better extraction (larger region) stays
     bool duplicate = false;
     for(Symmetry& k : found)
       if(same(k.matrix, candidates[c].matrix)) {
         duplicate = true;
+        const std::size_t votes = k.votes + candidates[c].votes;
+        if(candidates[c].region_area > k.region_area)
+          k = std::move(candidates[c]);
+        k.votes = votes;
         break;
       }
     if(!duplicate)

@@ -181,24 +181,72 @@ inline std::vector<Eigen::Vector3d> region_points(const Surface_index& surface, 
   return points;
 }
 
-// ICP: T <- argmin sum |T p - closest(T p)|^2 over proper similarities (or
-// rigid motions), applied after `reflection` for orientation-reversing T.
+// ICP: T <- argmin of the point-to-plane distances of T p to the surface
+// (plus a tenth of the point-to-point ones, which hold the sliding directions
+// of a plane or a surface of revolution) over proper similarities (or rigid
+// motions), applied after `reflection` for orientation-reversing T. Each step
+// solves the problem linearised about T (Gauss-Newton, regularised);
+// point-to-plane converges in a few steps where point-to-point slides slowly.
 inline Eigen::Matrix4d refine(const Surface_index& surface, Eigen::Matrix4d T, const std::vector<Eigen::Vector3d>& points,
                               const Eigen::Matrix4d& reflection, bool with_scale, int iterations)
 {
   if(points.size() < 4)
     return T;
   const bool mirrored = T.topLeftCorner<3, 3>().determinant() < 0;
-  Eigen::Matrix3Xd src(3, points.size()), dst(3, points.size());
+  std::vector<Eigen::Vector3d> src(points.size());
   for(std::size_t k = 0; k < points.size(); ++k)
-    src.col(k) = mirrored ? Eigen::Vector3d((reflection * points[k].homogeneous()).head<3>()) : points[k];
+    src[k] = mirrored ? Eigen::Vector3d((reflection * points[k].homogeneous()).head<3>()) : points[k];
+  Eigen::Matrix4d A = mirrored ? Eigen::Matrix4d(T * reflection) : T; // reflection is its own inverse
+  const int n = with_scale ? 7 : 6;
+  const double w_point = 0.1;
   for(int it = 0; it < iterations; ++it) {
-    for(std::size_t k = 0; k < points.size(); ++k)
-      dst.col(k) = surface.closest((T * points[k].homogeneous()).head<3>()).first;
-    const Eigen::Matrix4d A = Eigen::umeyama(src, dst, with_scale);
-    T = mirrored ? Eigen::Matrix4d(A * reflection) : A;
+    std::vector<Eigen::Vector3d> m(src.size()), q(src.size()), normal(src.size());
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for(std::size_t k = 0; k < src.size(); ++k) {
+      m[k] = (A * src[k].homogeneous()).head<3>();
+      c += m[k];
+    }
+    c /= static_cast<double>(src.size());
+    double L2 = 0;
+    for(std::size_t k = 0; k < src.size(); ++k) {
+      const auto hit = surface.closest(m[k]);
+      q[k] = hit.first;
+      normal[k] = surface.normal(hit.second);
+      L2 += (m[k] - c).squaredNorm();
+    }
+    const double L = std::sqrt(L2 / src.size()) + 1e-300; // rotation and scale columns in length units
+    Eigen::Matrix<double, 7, 7> H = Eigen::Matrix<double, 7, 7>::Zero();
+    Eigen::Matrix<double, 7, 1> g = Eigen::Matrix<double, 7, 1>::Zero();
+    auto add = [&](const Eigen::Matrix<double, 7, 1>& J, double r, double w) {
+      H += w * J * J.transpose();
+      g += w * J * r;
+    };
+    for(std::size_t k = 0; k < src.size(); ++k) {
+      const Eigen::Vector3d d = m[k] - c, e = m[k] - q[k];
+      Eigen::Matrix<double, 7, 1> J;
+      J << d.cross(normal[k]) / L, normal[k], d.dot(normal[k]) / L;
+      add(J, e.dot(normal[k]), 1.);
+      for(int axis = 0; axis < 3; ++axis) { // point to point, each coordinate
+        const Eigen::Vector3d u = Eigen::Vector3d::Unit(axis);
+        J << d.cross(u) / L, u, d.dot(u) / L;
+        add(J, e[axis], w_point * w_point);
+      }
+    }
+    const double lambda = 1e-9 * H.trace() + 1e-300;
+    const Eigen::MatrixXd Hn = H.topLeftCorner(n, n) + lambda * Eigen::MatrixXd::Identity(n, n);
+    const Eigen::VectorXd x = Hn.ldlt().solve(Eigen::VectorXd(-g.head(n)));
+    if(!x.allFinite())
+      break;
+    const Eigen::Vector3d delta = x.head<3>() / L, tau = x.segment<3>(3);
+    const double sigma = with_scale ? x[6] / L : 0.;
+    Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
+    step.topLeftCorner<3, 3>() = std::exp(sigma) * Eigen::AngleAxisd(delta.norm(), delta.norm() > 0 ? Eigen::Vector3d(delta.normalized()) : Eigen::Vector3d::UnitX()).toRotationMatrix();
+    step.topRightCorner<3, 1>() = c + tau - step.topLeftCorner<3, 3>() * c;
+    A = step * A;
+    if(x.norm() < 1e-10 * L)
+      break;
   }
-  return T;
+  return mirrored ? Eigen::Matrix4d(A * reflection) : A;
 }
 
 inline double rms_distance(const Surface_index& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points)

@@ -1,0 +1,409 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_ORBIT_LATTICE_H
+#define CGAL_SYMMETRY_DETECTION_INTERNAL_ORBIT_LATTICE_H
+
+// Lattice fitting of the subspaces found by Orbit_ransac: discrete or
+// continuous, fundamental generator, order, kind (see find_orbits()).
+
+#include <CGAL/Symmetry_detection/Orbit.h>
+#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/lie_algebra.h>
+
+#include <Eigen/Core>
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+namespace internal {
+
+class Orbit_fitter
+{
+public:
+  // the orientation-preserving symmetries are the candidates, in the normalised frame N
+  Orbit_fitter(const std::vector<Symmetry>& symmetries, const Eigen::Matrix4d& normalization)
+    : m_symmetries(symmetries), m_N(normalization), m_N_inv(normalization.inverse())
+  {
+    // Accidental partial symmetries are no orbit members: they have few votes
+    // (under a fifth of the strongest symmetry's) or an error spread over the
+    // extraction's tolerance band (1% of the scale; uniform errors give an RMS
+    // near half of it, true symmetries much less)
+    std::size_t strongest = 0;
+    for(const Symmetry& s : symmetries)
+      strongest = (std::max)(strongest, s.votes);
+    const double band = 0.01 / normalization(0, 0);
+    for(std::size_t i = 0; i < symmetries.size(); ++i) {
+      if(symmetries[i].matrix.topLeftCorner<3, 3>().determinant() <= 0 || 5 * symmetries[i].votes < strongest ||
+         symmetries[i].rms_error > 0.35 * band)
+        continue;
+      const Vector7 l = sim3_log(Matrix4(m_N * symmetries[i].matrix * m_N_inv));
+      if(!l.allFinite())
+        continue;
+      m_candidates.push_back(i);
+      m_logs.push_back(l);
+      m_weights.push_back(static_cast<double>((std::max<std::size_t>)(1, symmetries[i].votes)));
+    }
+    m_claimed.assign(m_candidates.size(), false);
+  }
+
+  const std::vector<std::size_t>& candidates() const { return m_candidates; }
+  const std::vector<Vector7>& logs() const { return m_logs; }
+  const std::vector<double>& weights() const { return m_weights; }
+
+  // fits a lattice to a subspace (inliers index the candidates); false if it is no orbit
+  template <class Metric, class Basis>
+  bool fit(const Basis& basis, const std::vector<std::size_t>& inliers, const std::vector<Eigen::VectorXd>& coefficients,
+           const Metric& metric, double threshold, Orbit& orbit)
+  {
+    std::vector<std::size_t> free;
+    std::vector<double> c;
+    for(std::size_t k = 0; k < inliers.size(); ++k)
+      if(!m_claimed[inliers[k]]) {
+        free.push_back(inliers[k]);
+        c.push_back(coefficients[k].size() > 0 ? coefficients[k][0] : 0.);
+      }
+    if(free.empty())
+      return false;
+    const bool ok = basis.cols() == 1 ? fit_line(Vector7(basis.col(0)), free, c, metric, threshold, orbit)
+                                      : fit_lattice(static_cast<int>(basis.cols()), free, orbit);
+    if(!ok)
+      return false;
+    orbit.votes = 0;
+    for(std::size_t& m : orbit.members) {
+      m_claimed[m] = true;
+      m = m_candidates[m];
+      orbit.votes += m_symmetries[m].votes;
+    }
+    return true;
+  }
+
+private:
+  double scale() const { return 1. / m_N(0, 0); }
+
+  Matrix4 to_input(const Vector7& g) const { return m_N_inv * sim3_exp(g) * m_N; }
+
+  void set_generators(const std::vector<Vector7>& generators, Orbit& orbit) const
+  {
+    orbit.generators.clear();
+    orbit.generator_logs.clear();
+    for(const Vector7& g : generators) {
+      orbit.generators.push_back(to_input(g));
+      orbit.generator_logs.push_back(sim3_log(orbit.generators.back()));
+    }
+    Symmetry s;
+    s.matrix = orbit.generators.front();
+    classify(s, scale());
+    orbit.angle = s.angle;
+    orbit.step = s.vector;
+    if(s.has_axis) {
+      orbit.axis_point = s.axis_point;
+      orbit.axis_direction = s.axis_direction;
+    }
+  }
+
+  // the powers of g also claim the free candidates that match them (the log
+  // wraps at pi, so G^m is not on the line for large m)
+  template <class Metric>
+  void extend(const Vector7& g, int max_power, const Metric& metric, double threshold, Orbit& orbit) const
+  {
+    const Matrix4 G = sim3_exp(g);
+    std::vector<Vector7> powers;
+    Matrix4 P = Matrix4::Identity();
+    for(int m = 1; m <= max_power; ++m) {
+      P = P * G;
+      powers.push_back(sim3_log(P));
+    }
+    auto group = [](Symmetry_kind k) { return k == Symmetry_kind::screw ? Symmetry_kind::rotation : k; };
+    const Symmetry_kind kind = group(m_symmetries[m_candidates[orbit.members.front()]].kind);
+    for(std::size_t j = 0; j < m_candidates.size(); ++j) {
+      if(m_claimed[j] || group(m_symmetries[m_candidates[j]].kind) != kind || std::find(orbit.members.begin(), orbit.members.end(), j) != orbit.members.end())
+        continue;
+      for(int m = 1; m <= max_power; ++m)
+        if(metric.inverse_aware_distance(powers[m - 1], m_logs[j]) <= threshold) {
+          orbit.members.push_back(j);
+          orbit.coefficients.push_back(std::vector<int>(1, m));
+          break;
+        }
+    }
+  }
+
+  template <class Metric>
+  bool fit_line(Vector7 e, const std::vector<std::size_t>& members, const std::vector<double>& c, const Metric& metric,
+                double threshold, Orbit& orbit) const
+  {
+    std::size_t top = 0;
+    for(std::size_t k = 1; k < members.size(); ++k)
+      if(m_weights[members[k]] > m_weights[members[top]])
+        top = k;
+    Symmetry_kind kind = m_symmetries[m_candidates[members[top]]].kind;
+    if(kind == Symmetry_kind::rotation || kind == Symmetry_kind::screw) {
+      // helical when the line's translation along the axis, over its smallest
+      // member's angle, is over 3% of the scale (a rotation refined on a
+      // coarse mesh may slide by less and be classified a screw)
+      double smallest = M_PI;
+      for(std::size_t k = 0; k < members.size(); ++k)
+        smallest = (std::min)(smallest, m_logs[members[k]].head<3>().norm());
+      const double turn = e.head<3>().norm();
+      const double pitch = turn > 0 ? std::abs(e.head<3>().dot(e.segment<3>(3))) / (turn * turn) : 0.;
+      kind = pitch * smallest > 0.03 ? Symmetry_kind::screw : Symmetry_kind::rotation;
+    }
+    orbit.dimension = 1;
+    orbit.members.clear();
+    orbit.coefficients.clear();
+    if(e.dot(m_logs[members[top]]) * c[top] < 0) // orient e like its coefficients
+      e = -e;
+    std::vector<double> a(members.size());
+    for(std::size_t k = 0; k < members.size(); ++k)
+      a[k] = std::abs(c[k]);
+
+    if(kind == Symmetry_kind::rotation) {
+      orbit.kind = Orbit_kind::rotational;
+      std::vector<double> theta(members.size());
+      for(std::size_t k = 0; k < members.size(); ++k)
+        theta[k] = m_logs[members[k]].head<3>().norm();
+      // the smallest order explaining most of the members' weight (outliers
+      // leave the orbit), with a third of its distinct rotations present
+      double total = 0;
+      for(std::size_t k = 0; k < members.size(); ++k)
+        total += m_weights[members[k]];
+      int order = 0;
+      std::vector<int> multiple(members.size(), 0);
+      for(int n = 2; n <= 90 && order == 0; ++n) {
+        const double step = 2. * M_PI / n, tolerance = (std::min)(1.5 * M_PI / 180., 0.15 * step);
+        double explained = 0;
+        std::set<int> distinct;
+        for(std::size_t k = 0; k < members.size(); ++k) {
+          multiple[k] = static_cast<int>(std::lround(theta[k] / step));
+          if(multiple[k] >= 1 && std::abs(theta[k] - multiple[k] * step) <= tolerance) {
+            explained += m_weights[members[k]];
+            distinct.insert(multiple[k]);
+          } else
+            multiple[k] = 0;
+        }
+        if(explained >= 0.8 * total && 3 * distinct.size() >= static_cast<std::size_t>(n / 2))
+          order = n;
+      }
+      const bool discrete = order >= 2;
+      Vector7 g;
+      if(discrete) {
+        if(order == 2)
+          return false; // a single half-turn is a symmetry, not a pattern
+        double num = 0, den = 0;
+        for(std::size_t k = 0; k < members.size(); ++k) {
+          num += a[k] * multiple[k];
+          den += double(multiple[k]) * multiple[k];
+        }
+        g = (num / den) * e;
+      } else {
+        if(members.size() < 3)
+          return false;
+        g = e;
+      }
+      // a pure rotation: no translation along the axis, no scale
+      const Vector3 w = g.head<3>().normalized();
+      g.segment<3>(3) -= w.dot(g.segment<3>(3)) * w;
+      g[6] = 0;
+      g *= (discrete ? 2. * M_PI / order : 1.) / g.head<3>().norm();
+      orbit.continuous = !discrete;
+      orbit.order = discrete ? order : 0;
+      for(std::size_t k = 0; k < members.size(); ++k) {
+        if(discrete && multiple[k] == 0)
+          continue;
+        orbit.members.push_back(members[k]);
+        if(discrete)
+          orbit.coefficients.push_back(std::vector<int>(1, c[k] < 0 ? -multiple[k] : multiple[k]));
+      }
+      if(discrete)
+        extend(g, order - 1, metric, threshold, orbit);
+      set_generators(std::vector<Vector7>(1, g), orbit);
+      return true;
+    }
+
+    orbit.kind = kind == Symmetry_kind::translation ? Orbit_kind::translational
+                 : kind == Symmetry_kind::screw     ? Orbit_kind::helical
+                                                    : Orbit_kind::scaling;
+    // the longest step of which most of the members' weight are multiples
+    double total = 0;
+    for(std::size_t k = 0; k < members.size(); ++k)
+      total += m_weights[members[k]];
+    std::vector<int> multiple(members.size(), 0);
+    double step = 0;
+    for(std::size_t base = 0; base < members.size(); ++base)
+      for(int m = 1; m <= 4; ++m) {
+        const double s = a[base] / m;
+        if(!(s > step))
+          continue;
+        double explained = 0;
+        std::set<int> distinct;
+        std::vector<int> n(members.size(), 0);
+        for(std::size_t k = 0; k < members.size(); ++k) {
+          n[k] = static_cast<int>(std::lround(a[k] / s));
+          if(n[k] >= 1 && std::abs(a[k] / s - n[k]) <= 0.12) {
+            explained += m_weights[members[k]];
+            distinct.insert(n[k]);
+          } else
+            n[k] = 0;
+        }
+        if(explained >= 0.8 * total && distinct.size() >= 2) {
+          step = s;
+          multiple = n;
+        }
+      }
+    const bool discrete = step > 0;
+    if(!discrete && members.size() < 3)
+      return false;
+    Vector7 g;
+    if(discrete) {
+      double num = 0, den = 0;
+      for(std::size_t k = 0; k < members.size(); ++k) {
+        num += a[k] * multiple[k];
+        den += double(multiple[k]) * multiple[k];
+      }
+      g = (num / den) * e;
+    } else if(e.head<3>().norm() > 1e-2) {
+      g = e / e.head<3>().norm(); // unit angle
+    } else {
+      g = e / (e.segment<3>(3).norm() * scale()); // unit length in the input's units
+    }
+    orbit.continuous = !discrete;
+    int largest = 0;
+    for(std::size_t k = 0; k < members.size(); ++k) {
+      if(discrete && multiple[k] == 0)
+        continue;
+      orbit.members.push_back(members[k]);
+      if(discrete) {
+        orbit.coefficients.push_back(std::vector<int>(1, c[k] < 0 ? -multiple[k] : multiple[k]));
+        largest = (std::max)(largest, multiple[k]);
+      }
+    }
+    if(discrete) {
+      extend(g, largest + 2, metric, threshold, orbit);
+      for(const std::vector<int>& k : orbit.coefficients)
+        largest = (std::max)(largest, std::abs(k[0]));
+    }
+    orbit.order = discrete ? static_cast<std::size_t>(largest + 1) : 0;
+    set_generators(std::vector<Vector7>(1, g), orbit);
+    return true;
+  }
+
+  // a 2- or 3-dimensional lattice of translations
+  bool fit_lattice(int k, const std::vector<std::size_t>& members, Orbit& orbit) const
+  {
+    std::vector<std::pair<double, std::size_t> > by_length;
+    for(std::size_t m : members) {
+      const Vector7& l = m_logs[m];
+      if(l.head<3>().norm() > 0.02 || std::abs(l[6]) > 0.01)
+        return false; // only translations make a lattice here
+      by_length.emplace_back(l.segment<3>(3).norm(), m);
+    }
+    std::sort(by_length.begin(), by_length.end());
+    // the shortest independent members
+    Eigen::MatrixXd B(3, 0);
+    for(const auto& entry : by_length) {
+      const Vector3 v = m_logs[entry.second].segment<3>(3);
+      Vector3 residual = v;
+      if(B.cols() > 0)
+        residual = v - B * B.colPivHouseholderQr().solve(v);
+      if(residual.norm() > 0.2 * v.norm()) {
+        B.conservativeResize(3, B.cols() + 1);
+        B.col(B.cols() - 1) = v;
+      }
+      if(B.cols() == k)
+        break;
+    }
+    if(B.cols() < k)
+      return false;
+    if(k == 2) { // Gauss reduction
+      for(int it = 0; it < 10; ++it) {
+        if(B.col(1).norm() < B.col(0).norm())
+          B.col(0).swap(B.col(1));
+        const double mu = std::round(B.col(1).dot(B.col(0)) / B.col(0).squaredNorm());
+        if(mu == 0)
+          break;
+        B.col(1) -= mu * B.col(0);
+      }
+    }
+    // members that are integer combinations; least-squares generators
+    std::vector<std::size_t> kept;
+    std::vector<Eigen::VectorXi> coords;
+    for(std::size_t m : members) {
+      const Vector3 v = m_logs[m].segment<3>(3);
+      const Eigen::VectorXd x = B.colPivHouseholderQr().solve(v);
+      Eigen::VectorXi n(k);
+      bool fits = (B * x - v).norm() <= 0.12 * B.colwise().norm().minCoeff();
+      for(int j = 0; j < k && fits; ++j) {
+        n[j] = static_cast<int>(std::lround(x[j]));
+        fits = std::abs(x[j] - n[j]) <= 0.12;
+      }
+      if(fits && n.cwiseAbs().sum() > 0) {
+        // T and T^-1 are one symmetry: first non-zero coefficient positive
+        for(int j = 0; j < k; ++j)
+          if(n[j] != 0) {
+            if(n[j] < 0)
+              n = -n;
+            break;
+          }
+        kept.push_back(m);
+        coords.push_back(n);
+      }
+    }
+    if(kept.size() < static_cast<std::size_t>(k + 1))
+      return false;
+    Eigen::MatrixXd V(3, kept.size()), X(k, kept.size());
+    for(std::size_t i = 0; i < kept.size(); ++i) {
+      // the sign of the vote's log-vector follows the coefficients' sign choice
+      const Vector3 v = m_logs[kept[i]].segment<3>(3);
+      const Eigen::VectorXd x = B.colPivHouseholderQr().solve(v);
+      const double sign = x.dot(coords[i].cast<double>()) >= 0 ? 1. : -1.;
+      V.col(i) = sign * v;
+      X.col(i) = coords[i].cast<double>();
+    }
+    const Eigen::MatrixXd XXt = X * X.transpose();
+    if(std::abs(XXt.determinant()) > 1e-9)
+      B = V * X.transpose() * XXt.inverse();
+    orbit.kind = Orbit_kind::lattice;
+    orbit.dimension = static_cast<std::size_t>(k);
+    orbit.continuous = false;
+    orbit.members = kept;
+    orbit.coefficients.clear();
+    std::size_t order = 1;
+    for(int j = 0; j < k; ++j) {
+      int largest = 0;
+      for(const Eigen::VectorXi& n : coords)
+        largest = (std::max)(largest, std::abs(n[j]));
+      order *= static_cast<std::size_t>(largest + 1);
+    }
+    for(const Eigen::VectorXi& n : coords)
+      orbit.coefficients.emplace_back(n.data(), n.data() + k);
+    orbit.order = order;
+    std::vector<Vector7> generators;
+    for(int j = 0; j < k; ++j) {
+      Vector7 g = Vector7::Zero();
+      g.segment<3>(3) = B.col(j);
+      generators.push_back(g);
+    }
+    set_generators(generators, orbit);
+    return true;
+  }
+
+  const std::vector<Symmetry>& m_symmetries;
+  Matrix4 m_N, m_N_inv;
+  std::vector<std::size_t> m_candidates;
+  std::vector<Vector7> m_logs;
+  std::vector<double> m_weights;
+  std::vector<bool> m_claimed;
+};
+
+} // namespace internal
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_INTERNAL_ORBIT_LATTICE_H
