@@ -84,16 +84,13 @@ OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detect
   std::vector<Orbit> orbits;
   // (rotations and screws go together: a rotation refined on a coarse mesh
   // may slide a little along its axis, and the fit decides which it is)
-  auto group_of = [](Symmetry_kind k) {
-    return k == Symmetry_kind::screw ? Symmetry_kind::rotation : k;
-  };
   const Symmetry_kind kinds[] = {Symmetry_kind::rotation, Symmetry_kind::translation, Symmetry_kind::similarity};
   for(Symmetry_kind kind : kinds) {
     std::vector<std::size_t> group;
     std::vector<typename Orbit_ransac<>::Log_vector> logs;
     std::vector<double> weights;
     for(std::size_t i = 0; i < fitter.candidates().size(); ++i)
-      if(group_of(symmetries[fitter.candidates()[i]].kind) == kind) {
+      if(internal::orbit_group(symmetries[fitter.candidates()[i]].kind) == kind) {
         group.push_back(i);
         logs.push_back(fitter.logs()[i]);
         weights.push_back(fitter.weights()[i]);

@@ -25,6 +25,10 @@ namespace CGAL {
 namespace Symmetry_detection {
 namespace internal {
 
+// the RANSAC group of a kind: rotations and screws go together (a rotation
+// refined on a coarse mesh may slide a little along its axis; the fit decides)
+inline Symmetry_kind orbit_group(Symmetry_kind k) { return k == Symmetry_kind::screw ? Symmetry_kind::rotation : k; }
+
 class Orbit_fitter
 {
 public:
@@ -121,10 +125,9 @@ private:
       P = P * G;
       powers.push_back(sim3_log(P));
     }
-    auto group = [](Symmetry_kind k) { return k == Symmetry_kind::screw ? Symmetry_kind::rotation : k; };
-    const Symmetry_kind kind = group(m_symmetries[m_candidates[orbit.members.front()]].kind);
+    const Symmetry_kind kind = orbit_group(m_symmetries[m_candidates[orbit.members.front()]].kind);
     for(std::size_t j = 0; j < m_candidates.size(); ++j) {
-      if(m_claimed[j] || group(m_symmetries[m_candidates[j]].kind) != kind || std::find(orbit.members.begin(), orbit.members.end(), j) != orbit.members.end())
+      if(m_claimed[j] || orbit_group(m_symmetries[m_candidates[j]].kind) != kind || std::find(orbit.members.begin(), orbit.members.end(), j) != orbit.members.end())
         continue;
       for(int m = 1; m <= max_power; ++m)
         if(metric.inverse_aware_distance(powers[m - 1], m_logs[j]) <= threshold) {
