@@ -11,9 +11,7 @@
 
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Search_traits.h>
 #include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
@@ -50,45 +48,60 @@ struct Cluster
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// k-d tree over the rotation part sqrt(alpha) omega of the votes: since
-// alpha |omega|^2 <= |d|_A, a ball of radius r around sqrt(alpha) omega
-// holds every vote within |d|_A <= r^2 (and the ball around -omega, the
-// inverse orientations).
+// k-d tree over (sqrt(alpha) omega, sqrt(gamma) s), the part of a vote that
+// the lower bound alpha |omega|^2 + gamma s^2 <= |d|_A sees: a ball of radius
+// r around a vote's image holds every vote within |d|_A <= r^2 of it, and
+// the ball around the image of -d its inverse orientations. The scale is
+// part of the key because the curvature ratio spreads the votes of flat and
+// cylindrical parts along s (CAD models: three quarters of the candidates).
 struct Vote_index
 {
-  typedef CGAL::Simple_cartesian<double> Kernel;
-  typedef Kernel::Point_3 Point;
-  typedef boost::tuple<Point, std::size_t> Entry;
-  typedef CGAL::Search_traits_adapter<Entry, CGAL::Nth_of_tuple_property_map<0, Entry>,
-                                      CGAL::Search_traits_3<Kernel> > Traits;
+  struct Key
+  {
+    std::array<double, 4> x;
+    std::size_t id;
+  };
+  struct Construct_iterator
+  {
+    typedef const double* result_type;
+    const double* operator()(const Key& k) const { return k.x.data(); }
+    const double* operator()(const Key& k, int) const { return k.x.data() + 4; }
+  };
+  typedef CGAL::Search_traits<double, Key, const double*, Construct_iterator, CGAL::Dimension_tag<4> > Traits;
   typedef CGAL::Kd_tree<Traits> Tree;
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
   Tree tree;
+  double sqrt_alpha, sqrt_gamma;
+
+  template <class Log>
+  Key key(const Log& l, double sign, std::size_t id) const
+  {
+    return Key{{sign * sqrt_alpha * l[0], sign * sqrt_alpha * l[1], sign * sqrt_alpha * l[2], sign * sqrt_gamma * l[6]}, id};
+  }
 
   template <class Logs>
-  Vote_index(const Logs& logs, const std::vector<std::size_t>& ids, double sqrt_alpha)
+  Vote_index(const Logs& logs, const std::vector<std::size_t>& ids, double alpha, double gamma)
+    : sqrt_alpha(std::sqrt(alpha)), sqrt_gamma(std::sqrt(gamma))
   {
-    std::vector<Entry> entries;
-    for(std::size_t id : ids) {
-      const auto& l = logs[id];
-      entries.emplace_back(Point(sqrt_alpha * l[0], sqrt_alpha * l[1], sqrt_alpha * l[2]), id);
-    }
-    tree.insert(entries.begin(), entries.end());
+    std::vector<Key> keys;
+    keys.reserve(ids.size());
+    for(std::size_t id : ids)
+      keys.push_back(key(logs[id], 1., id));
+    tree.insert(keys.begin(), keys.end());
     tree.build();
   }
 
-  // ids of the votes whose rotation part is within `radius` of +-omega (sorted, unique)
-  std::vector<std::size_t> near(const Eigen::Vector3d& omega, double sqrt_alpha, double radius) const
+  // ids of the votes whose lower bound to x or -x is within radius^2 (sorted, unique)
+  template <class Log>
+  std::vector<std::size_t> near(const Log& x, double radius) const
   {
-    std::vector<Entry> found;
-    for(int sign = 1; sign >= -1; sign -= 2) {
-      const Point q(sign * sqrt_alpha * omega.x(), sign * sqrt_alpha * omega.y(), sign * sqrt_alpha * omega.z());
-      tree.search(std::back_inserter(found), Sphere(q, radius, 0.));
-    }
+    std::vector<Key> found;
+    for(int sign = 1; sign >= -1; sign -= 2)
+      tree.search(std::back_inserter(found), Sphere(key(x, sign, 0), radius, 0.));
     std::vector<std::size_t> ids;
     ids.reserve(found.size());
-    for(const Entry& e : found)
-      ids.push_back(boost::get<1>(e));
+    for(const Key& k : found)
+      ids.push_back(k.id);
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     return ids;
@@ -162,9 +175,11 @@ is not missed and moving the input keeps the seeds; each climbs to its mode
 closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
 identity are dropped (nearby samples of one part vote for it), and every vote
 joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
-part and culled with the lower bound \f$ \alpha|\omega|^2 + \gamma s^2 \f$
-before any exact distance, so no pass is quadratic in the number of votes
-(except among pure translations, whose rotation parts coincide). Direct and
+and scale parts, which holds exactly the votes that pass the lower bound
+\f$ \alpha|\omega|^2 + \gamma s^2 \le 9\sigma^2 \f$, before any exact
+distance, so no pass is quadratic in the number of votes (except among
+pure translations, whose rotation and scale parts coincide). A climb stops
+when the mode moves less than \f$ 0.001\sigma \f$. Direct and
 mirrored votes are clustered separately. Clusters are sorted by votes.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
@@ -218,7 +233,6 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
   if(!(sigma > 0))
     return clusters; // all votes coincide: no structure to find
   const double sigma2 = sigma * sigma, reach2 = 9. * sigma2;
-  const double sqrt_alpha = std::sqrt(metric.alpha());
 
   for(int pass = 0; pass < 2; ++pass) {
     const bool mirrored = pass == 1;
@@ -235,7 +249,7 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
     const std::size_t stride = (ids.size() + 99999) / 100000;
     for(std::size_t k = 0; k < ids.size(); k += stride)
       climb_ids.push_back(ids[k]);
-    const internal::Vote_index index(logs, climb_ids, sqrt_alpha);
+    const internal::Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma());
 
     // the vote y or -y, whichever is nearer to x, and its distance
     auto oriented = [&](const Log& x, const Log& y, double& d) {
@@ -246,7 +260,7 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
     auto shift = [&](const Log& x, double& density) {
       Log mean = Log::Zero();
       density = 0;
-      for(std::size_t id : index.near(x.head<3>(), sqrt_alpha, 3. * sigma)) {
+      for(std::size_t id : index.near(x, 3. * sigma)) {
         if((std::min)(metric.lower_bound(x - logs[id]), metric.lower_bound(x + logs[id])) > reach2)
           continue;
         double d;
@@ -274,7 +288,7 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
         const Log next = shift(x, density);
         const double moved = metric.inverse_aware_distance(next, x);
         x = next;
-        if(moved < 1e-8 * sigma2)
+        if(moved < 1e-6 * sigma2) // 0.001 sigma: modes within sigma merge
           break;
       }
       modes[s] = x;
@@ -313,11 +327,11 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
       centers[c] = found[c].center;
       center_ids[c] = c;
     }
-    const internal::Vote_index center_index(centers, center_ids, sqrt_alpha);
+    const internal::Vote_index center_index(centers, center_ids, metric.alpha(), metric.gamma());
     for(std::size_t id : ids) {
       double best = reach2;
       std::size_t best_cluster = found.size();
-      for(std::size_t c : center_index.near(logs[id].head<3>(), sqrt_alpha, 3. * sigma)) {
+      for(std::size_t c : center_index.near(logs[id], 3. * sigma)) {
         const double d = metric.inverse_aware_distance(found[c].center, logs[id]);
         if(d < best) {
           best = d;
