@@ -62,7 +62,7 @@ int main(int argc, char** argv)
   for(const SD::Transformation& t : cloud.transformations)
     if(!t.mirrored)
       direct.push_back(t.log);
-  const SD::Adjoint_invariant_metric<> metric(1, 1, 10, SD::parameters::defaults::clustering_epsilon);
+  const SD::Adjoint_invariant_metric<> metric(1, 1, SD::parameters::defaults::clustering_gamma, SD::parameters::defaults::clustering_epsilon);
   std::printf("\n%-34s %9s %12s %10s %8s\n", "orbit stage", "points", "hypotheses", "subspaces", "ms");
   for(std::size_t n : {10000, 50000, 100000}) {
     std::vector<SD::Orbit_ransac<>::Log_vector> points;

@@ -1,4 +1,5 @@
-// detect_symmetries: the package's command-line program. Reads a mesh, runs
+// detect_symmetries: the package's command-line program. Reads a mesh or a
+// point set with normals (.xyz/.pwn/.ply, normals estimated if absent), runs
 // CGAL::Symmetry_detection::detect_symmetries() and writes what it found as
 // JSON (../shared/spec/result-format.md) and as a table on standard output.
 //
@@ -13,6 +14,10 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -29,6 +34,7 @@
 #include <memory>
 #include <utility>
 #include <array>
+#include <cctype>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +47,8 @@
 namespace SD = CGAL::Symmetry_detection;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
+typedef std::vector<Point_with_normal> Point_set;
 
 namespace {
 
@@ -55,9 +63,10 @@ struct Options
 
 bool isatty_stderr() { return ::isatty(2) == 1; }
 
+// (C stdio: std::cerr is held back while CGAL's readers run)
 [[noreturn]] void fail(const std::string& message)
 {
-  std::cerr << "detect_symmetries: " << message << std::endl;
+  std::fprintf(stderr, "detect_symmetries: %s\n", message.c_str());
   std::exit(1);
 }
 
@@ -97,7 +106,7 @@ Options parse(int argc, char** argv)
     else if(a == "--quiet")
       o.quiet = true;
     else if(a == "--help" || a == "-h") {
-      std::cout << "usage: detect_symmetries [INPUT.off|.ply|.obj|.stl] [--json OUT.json|-] [--seed N] [--samples N]\n"
+      std::cout << "usage: detect_symmetries [INPUT.off|.ply|.obj|.stl|.xyz|.pwn] [--json OUT.json|-] [--seed N] [--samples N]\n"
                    "                         [--threads N] [--no-reflections] [--no-orbits] [--rigid] [--quiet]\n";
       std::exit(0);
     } else if(!a.empty() && a[0] == '-')
@@ -166,19 +175,82 @@ Mesh default_scene()
   return scene;
 }
 
-Mesh read_input(const std::string& path)
+std::string extension(const std::string& path)
 {
+  const std::size_t dot = path.find_last_of('.');
+  std::string e = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for(char& c : e)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// A point set with normals; without normals in the file they are estimated
+// (jet fit on 18 neighbours) and oriented (minimum spanning tree), and the
+// points MST cannot orient are dropped.
+Point_set read_points(const std::string& path, bool quiet)
+{
+  Point_set points;
+  const auto np = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  if(!CGAL::IO::read_points(path, std::back_inserter(points), np) || points.empty())
+    fail("cannot read a polygon mesh or a point set from " + path);
+  bool has_normals = true;
+  for(const Point_with_normal& p : points) {
+    if(!std::isfinite(p.first.x()) || !std::isfinite(p.first.y()) || !std::isfinite(p.first.z()))
+      fail(path + " has a non-finite point coordinate");
+    if(!std::isfinite(p.second.x()) || !std::isfinite(p.second.y()) || !std::isfinite(p.second.z()))
+      fail(path + " has a non-finite normal");
+    has_normals = has_normals && p.second.squared_length() > 0;
+  }
+  if(points.size() < 20)
+    fail(path + " has too few points (" + std::to_string(points.size()) + ")");
+  if(!has_normals) {
+    if(!quiet)
+      std::fprintf(stderr, "detect_symmetries: %s has no normals for every point: estimating and orienting them\n",
+                   path.c_str());
+    CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(points, 18, np);
+    points.erase(CGAL::mst_orient_normals(points, 18, np), points.end());
+    if(points.size() < 20)
+      fail("cannot orient the normals of " + path);
+  }
+  return points;
+}
+
+// A mesh (.off/.ply/.obj/.stl with faces), or else a point set (.xyz/.pwn,
+// or .ply/.off without faces).
+// CGAL's readers print their own diagnostics on std::cerr; the program's
+// contract is one line of its own, so they are held back while reading.
+struct Quiet_cerr
+{
+  std::ostringstream sink;
+  std::streambuf* saved = std::cerr.rdbuf(sink.rdbuf());
+  ~Quiet_cerr() { std::cerr.rdbuf(saved); }
+};
+
+void read_input(const std::string& path, Mesh& mesh, Point_set& points, bool quiet)
+{
+  Quiet_cerr silence;
   if(!std::ifstream(path))
     fail("cannot open " + path);
-  Mesh mesh;
+  const std::string ext = extension(path);
+  if(ext == "xyz" || ext == "pwn") {
+    points = read_points(path, quiet);
+    return;
+  }
   // The plain reader is fast; the repairing one only when it fails (ARCHITECTURE.md).
   if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh)) {
     mesh.clear();
     if(!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(path, mesh) || is_empty(mesh))
-      fail("cannot read a polygon mesh from " + path + " (point sets are not supported yet)");
+      mesh.clear();
   }
-  if(num_faces(mesh) == 0)
-    fail(path + " has no faces");
+  if(num_faces(mesh) == 0) {
+    // vertices without faces (or a PLY the mesh reader refused): a point set
+    if(!(ext == "ply" || (ext == "off" && !is_empty(mesh))))
+      fail(is_empty(mesh) ? "cannot read a polygon mesh from " + path : path + " has no faces");
+    mesh.clear();
+    points = read_points(path, quiet);
+    return;
+  }
   for(auto v : mesh.vertices()) {
     const K::Point_3& p = mesh.point(v);
     if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
@@ -186,7 +258,6 @@ Mesh read_input(const std::string& path)
   }
   if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
     fail("cannot triangulate the faces of " + path);
-  return mesh;
 }
 
 // ---- JSON ---------------------------------------------------------------------
@@ -238,6 +309,7 @@ int main(int argc, char** argv)
   const auto start = std::chrono::steady_clock::now();
   try {
     Mesh mesh;
+    Point_set points;
     std::string path = options.input;
     if(path.empty()) {
       path = "built-in: an asymmetric bumpy ball, a copy moved by a screw, and a mirror image through y = -2";
@@ -245,7 +317,7 @@ int main(int argc, char** argv)
         std::cerr << "detect_symmetries: no input given, running on the " << path << std::endl;
       mesh = default_scene();
     } else {
-      mesh = read_input(path);
+      read_input(path, mesh, points, options.quiet);
     }
 
     int threads = options.threads > 0 ? options.threads
@@ -272,7 +344,14 @@ int main(int argc, char** argv)
         options.rigid, SD::parameters::reflections(options.reflections, CGAL::parameters::number_of_samples(options.samples)
                                                                               .random_seed(options.seed)
                                                                               .callback(progress)));
-    SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
+    if(points.empty())
+      SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
+    else
+      SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
+          points, std::back_inserter(symmetries),
+          np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()),
+          &stats);
     std::vector<SD::Orbit> orbits;
     const auto orbits_start = std::chrono::steady_clock::now();
     if(options.orbits)
@@ -284,8 +363,10 @@ int main(int argc, char** argv)
     const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     // ---- summary table
-    std::printf("%s: %zu vertices, %zu faces; %zu samples, %zu votes, %zu clusters, %.0f ms\n", path.c_str(),
-                static_cast<std::size_t>(num_vertices(mesh)), static_cast<std::size_t>(num_faces(mesh)), stats.samples,
+    const std::string size = points.empty() ? std::to_string(num_vertices(mesh)) + " vertices, " +
+                                                  std::to_string(num_faces(mesh)) + " faces"
+                                            : std::to_string(points.size()) + " points";
+    std::printf("%s: %s; %zu samples, %zu votes, %zu clusters, %.0f ms\n", path.c_str(), size.c_str(), stats.samples,
                 stats.transformations, stats.clusters, total_ms);
     std::printf("%3s  %-16s %6s %9s %8s  %s\n", "id", "type", "votes", "rms_rel", "area", "axis / plane / vector");
     for(std::size_t k = 0; k < symmetries.size(); ++k) {
@@ -332,9 +413,10 @@ int main(int argc, char** argv)
       return 0;
     // ---- JSON (result-format.md)
     std::ostringstream j;
-    const SD::Adjoint_invariant_metric<> metric;
+    // the metric the detection clusters with (its weights and regulariser)
+    const SD::Adjoint_invariant_metric<> metric(1, 1, SD::parameters::defaults::clustering_gamma, SD::parameters::defaults::clustering_epsilon);
     j << "{\n  \"input\": {\"path\": " << quoted(path) << ", \"vertices\": " << num_vertices(mesh)
-      << ", \"faces\": " << num_faces(mesh) << ", \"points\": 0, \"bbox_diagonal\": " << num(stats.bbox_diagonal)
+      << ", \"faces\": " << num_faces(mesh) << ", \"points\": " << points.size() << ", \"bbox_diagonal\": " << num(stats.bbox_diagonal)
       << "},\n";
     j << "  \"parameters\": {\"seed\": " << options.seed << ", \"samples\": " << options.samples
       << ", \"alpha\": " << num(metric.alpha()) << ", \"beta\": " << num(metric.beta()) << ", \"gamma\": "

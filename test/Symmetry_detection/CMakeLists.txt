@@ -26,6 +26,9 @@ if(TARGET detect_symmetries)
   add_test(NAME command_line_default_model
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:detect_symmetries> -DWORK=${CMAKE_BINARY_DIR}
                    -P ${CMAKE_SOURCE_DIR}/cmake/test_cli_default.cmake)
+  add_test(NAME command_line_point_set_without_normals
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:detect_symmetries> -DWORK=${CMAKE_BINARY_DIR}/cli_points
+                   -DMESH=${CGAL_DATA_DIR}/meshes/turbine.off -P ${CMAKE_SOURCE_DIR}/cmake/test_cli_points.cmake)
 endif()
 
 sd_test(test_orbits test_orbits.cpp)

@@ -1,12 +1,21 @@
 // End-to-end tests of detect_symmetries() on scenes with exact ground truth,
 // and on their moved, rotated and scaled copies.
 
+#include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 
 #include "scenes.h"
 #include "test_util.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/property_map.h>
+
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -64,12 +73,13 @@ struct Copies_scene
   }
 };
 
-std::vector<Eigen::Matrix4d> random_placements(unsigned seed, int n, bool scaled)
+// n copies 4 apart, randomly turned, at random scales in [1 / max_scale, max_scale]
+std::vector<Eigen::Matrix4d> random_placements(unsigned seed, int n, double max_scale = 1.)
 {
   sd_test::Random rnd(seed);
   std::vector<Eigen::Matrix4d> out;
   for(int k = 0; k < n; ++k)
-    out.push_back(sd_test::similarity(scaled ? std::exp(rnd.uniform(std::log(0.5), std::log(2.))) : 1.,
+    out.push_back(sd_test::similarity(max_scale > 1. ? std::exp(rnd.uniform(-std::log(max_scale), std::log(max_scale))) : 1.,
                                       rnd.rotation(), Eigen::Vector3d(4. * k, rnd.uniform(-2, 2), rnd.uniform(-2, 2))));
   return out;
 }
@@ -104,7 +114,7 @@ void expect_top_results_are(const std::vector<SD::Symmetry>& found, const Copies
 
 TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
 {
-  const Copies_scene scene(41, random_placements(42, 3, false));
+  const Copies_scene scene(41, random_placements(42, 3));
   expect_top_results_are(detect(scene.mesh), scene, Eigen::Matrix4d::Identity(), 0.005);
   sd_test::Random rnd(43);
   const double scales[] = {1e-3, 0.2, 1., 30., 1e3};
@@ -115,6 +125,78 @@ TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
     for(std::size_t k = 0; k < 3; ++k)
       EXPECT_NEAR(found[k].scale, 1., 0.02);
   }
+}
+
+TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
+{
+  // three copies at scales 1, 1.15 and 1.3, randomly turned and placed: the
+  // three similarities between them are the most voted, with the right scale
+  // (or its inverse) within 2%. Copies whose sizes differ more are often
+  // missed (a limitation stated in the manual).
+  std::vector<Eigen::Matrix4d> placements = random_placements(44, 3);
+  for(int k = 0; k < 3; ++k)
+    placements[k].topLeftCorner<3, 3>() *= 1. + 0.15 * k;
+  const Copies_scene scene(41, placements);
+  sd_test::Random rnd(45);
+  for(int trial = 0; trial < 6; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
+                                                               rnd.in_ball(100. * 12.));
+    const auto found = detect(sd_test::transformed(scene.mesh, F));
+    expect_top_results_are(found, scene, F, 0.005);
+    for(const auto& truth : scene.truth) {
+      const double w = std::cbrt(truth.first.topLeftCorner<3, 3>().determinant());
+      bool seen = false;
+      for(std::size_t k = 0; k < 3 && k < found.size(); ++k)
+        seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
+      EXPECT_TRUE(seen) << "scale " << w << ", trial " << trial;
+    }
+  }
+}
+
+TEST(DetectSymmetries, PointSetOfThreeCopiesUnderRandomSimilarities)
+{
+  // the vertices of the three-copies scene with their normals: the same
+  // three symmetries, regions of points
+  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+  const Copies_scene scene(41, random_placements(42, 3));
+  sd_test::Random rnd(55);
+  for(int trial = 0; trial < 3; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
+                                                               rnd.in_ball(100. * 12.));
+    Mesh m = sd_test::transformed(scene.mesh, F);
+    auto normals = m.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
+    CGAL::Polygon_mesh_processing::compute_vertex_normals(m, normals);
+    std::vector<Point_with_normal> points;
+    for(auto v : m.vertices())
+      points.emplace_back(m.point(v), normals[v]);
+    std::vector<SD::Symmetry> found;
+    SD::detect_symmetries<Par>(points, std::back_inserter(found),
+                               SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                                   .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+    expect_top_results_are(found, scene, F, 0.005);
+    for(std::size_t k = 0; k < 3 && k < found.size(); ++k) {
+      EXPECT_NEAR(found[k].area_rel, 1. / 3., 0.03);
+      for(std::size_t id : found[k].region_faces)
+        ASSERT_LT(id, points.size());
+    }
+  }
+}
+
+TEST(DetectSymmetries, PointSetNeedsValidNormals)
+{
+  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+  std::vector<Point_with_normal> points;
+  const auto np = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  std::vector<SD::Symmetry> found;
+  EXPECT_THROW(SD::detect_symmetries(points, std::back_inserter(found), np), std::invalid_argument);
+  for(int k = 0; k < 100; ++k)
+    points.emplace_back(sd_test::K::Point_3(k, k % 7, k % 3), sd_test::K::Vector_3(0, 0, k % 2));
+  EXPECT_THROW(SD::detect_symmetries(points, std::back_inserter(found), np), std::invalid_argument);
+  points.assign(100, Point_with_normal(sd_test::K::Point_3(1, 2, 3), sd_test::K::Vector_3(0, 0, 1)));
+  EXPECT_THROW(SD::detect_symmetries(points, std::back_inserter(found), np), std::invalid_argument);
 }
 
 TEST(DetectSymmetries, MirrorPairIsOneReflection)
@@ -164,6 +246,81 @@ TEST(DetectSymmetries, RingOfEightCopiesGivesTheFourRotations)
   }
 }
 
+// Fraction of the vertices of m that T maps within 1e-3 of the diagonal of
+// the surface: a brute-force check of a symmetry, independent of the package.
+double fraction_mapped(const Mesh& m, const Eigen::Matrix4d& T)
+{
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<sd_test::K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > > Tree;
+  const Tree tree(faces(m).first, faces(m).second, m);
+  std::size_t ok = 0;
+  const std::vector<Eigen::Vector3d> points = points_of(m);
+  for(const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d q = (T * p.homogeneous()).head<3>();
+    ok += tree.squared_distance(sd_test::K::Point_3(q.x(), q.y(), q.z())) < std::pow(1e-3 * diagonal(m), 2) ? 1 : 0;
+  }
+  return double(ok) / points.size();
+}
+
+TEST(DetectSymmetries, RealGearFromCgalDataSet)
+{
+  // CGAL's pinion.off, a spur gear with 10 teeth. Its axis is the principal
+  // axis of the vertices with the distinct eigenvalue; verified here by brute
+  // force, not by the package: the rotation by 36 degrees about it maps every
+  // vertex onto the surface, the rotation by 18 degrees does not. Every
+  // global rotation or reflection reported is checked the same way.
+  const std::string path = std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/pinion.off";
+  Mesh gear;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, gear)) << "missing " << path << ": install libcgal-demo and re-run cmake";
+  const std::vector<Eigen::Vector3d> points = points_of(gear);
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for(const Eigen::Vector3d& p : points)
+    c += p / points.size();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& p : points)
+    covariance += (p - c) * (p - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::Vector3d axis = eigen.eigenvectors().col(2); // the two others are equal
+  ASSERT_GT(eigen.eigenvalues()[2], 1.2 * eigen.eigenvalues()[1]);
+  auto about_axis = [&](double angle) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    return sd_test::rigid(R, c - R * c);
+  };
+  ASSERT_EQ(fraction_mapped(gear, about_axis(M_PI / 5)), 1.);
+  ASSERT_LT(fraction_mapped(gear, about_axis(M_PI / 10)), 0.5);
+
+  sd_test::Random rnd(57);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(30., rnd.rotation(), rnd.in_ball(100.));
+    const Eigen::Vector3d a = (F.topLeftCorner<3, 3>() * axis).normalized(), o = (F * c.homogeneous()).head<3>();
+    const Mesh moved = sd_test::transformed(gear, F);
+    const double diag = diagonal(moved);
+    std::vector<SD::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+    bool rotation = false;
+    std::size_t global = 0;
+    for(const SD::Symmetry& s : found) {
+      rotation |= s.kind == SD::Symmetry_kind::rotation && std::abs(s.angle - M_PI / 5) < M_PI / 360 &&
+                  std::abs(s.axis_direction.dot(a)) > std::cos(M_PI / 180) &&
+                  (s.axis_point - o).cross(a).norm() < 0.01 * diag && s.area_rel > 0.95;
+      if((s.kind == SD::Symmetry_kind::rotation || s.kind == SD::Symmetry_kind::reflection) && s.area_rel > 0.95) {
+        ++global;
+        EXPECT_GT(fraction_mapped(moved, s.matrix), 0.95) << SD::to_string(s.kind) << ", trial " << trial;
+      }
+    }
+    EXPECT_TRUE(rotation) << "rotation by 36 degrees, trial " << trial;
+    EXPECT_GE(global, 10u) << "trial " << trial;
+    std::vector<SD::Orbit> orbits;
+    SD::find_orbits(found, stats, std::back_inserter(orbits));
+    bool order10 = false;
+    for(const SD::Orbit& orbit : orbits)
+      order10 |= orbit.kind == SD::Orbit_kind::rotational && !orbit.continuous && orbit.order == 10 &&
+                 std::abs(orbit.axis_direction.dot(a)) > std::cos(M_PI / 180);
+    EXPECT_TRUE(order10) << "rotational orbit of order 10, trial " << trial;
+  }
+}
+
 TEST(DetectSymmetries, AsymmetricShapeHasNoLargeSymmetry)
 {
   // dense bumps: no bare piece of sphere is left to be partially symmetric
@@ -176,7 +333,7 @@ TEST(DetectSymmetries, AsymmetricShapeHasNoLargeSymmetry)
 
 TEST(DetectSymmetries, DeterministicForSeedAndThreads)
 {
-  const Copies_scene scene(52, random_placements(53, 3, false));
+  const Copies_scene scene(52, random_placements(53, 3));
   std::vector<SD::Symmetry> a, b, c;
   SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(a), SDP::random_seed(7));
   SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(b), SDP::random_seed(7));

@@ -77,7 +77,7 @@ OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detect
   if(!(statistics.kernel_size > 0))
     throw std::invalid_argument("find_orbits: the statistics have no kernel size (use those of detect_symmetries())");
   const double sigma = statistics.kernel_size;
-  const Adjoint_invariant_metric<> metric(1., 1., 10., parameters::defaults::clustering_epsilon);
+  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma, parameters::defaults::clustering_epsilon);
   // one RANSAC per kind of symmetry: a translation is near every line of
   // rotations at a small coefficient (a tiny rotation about a far axis), so
   // kinds must not mix; only translations make lattices (k = 2, 3)
@@ -115,15 +115,16 @@ OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detect
 /*!
 \ingroup PkgSymmetryDetectionRef
 
-detects the orbits of the triangle mesh `mesh`: `detect_symmetries()`, then
-`find_orbits()` on its result.
+detects the orbits of the triangle mesh `mesh`, or of a point set with
+oriented normals (a range, with `point_map` and `normal_map` in `np`):
+`detect_symmetries()`, then `find_orbits()` on its result.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
-\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
+\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles, or a point range
 \tparam OutputIterator an output iterator accepting `Orbit`
 
-\param mesh the input
+\param mesh the input (mesh or points)
 \param out where the orbits go
 \param np the named parameters of `detect_symmetries()` and `find_orbits()`
 \param symmetries if not null, receives the symmetries that `Orbit::members` index

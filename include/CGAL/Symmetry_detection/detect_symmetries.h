@@ -45,48 +45,15 @@ struct Detection_statistics
   Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
 };
 
-/*!
-\ingroup PkgSymmetryDetectionRef
+/// \cond SKIP_IN_MANUAL
+namespace internal {
 
-detects the partial, local and global symmetries of the triangle mesh `mesh`
-and writes them, as `Symmetry` objects sorted by votes, to `out`.
-
-Chains `sample_surface()`, `pair_samples()` and `cluster_transformations()`,
-then extracts each of the most-voted modes: the symmetric region is grown
-over the faces from those of the mode's votes (faces whose centroid the
-transformation maps within 1% of the input's scale onto the surface, with
-agreeing normals), the transformation is refined on it (ICP, keeping a
-reflection a reflection) and the region regrown; the RMS error and area are
-measured there. Symmetries whose region covers less than `minimum_area_ratio`
-of the surface are dropped, and duplicates (the same transformation or its
-inverse, found twice) merged: their votes add up, and the extraction with the
-larger region is kept. Every threshold is relative to the input's
-invariant scale, so moving, rotating or scaling the input gives the same
-symmetries, conjugated.
-
-\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
-`CGAL::Parallel_if_available_tag`; the result does not depend on it.
-\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
-\tparam OutputIterator an output iterator accepting `Symmetry`
-
-\param mesh the input
-\param out where the symmetries go
-\param np the named parameters of the stages (`number_of_samples`, `random_seed`,
-`parameters::rigid_only`, `parameters::reflections`, `parameters::kernel_size_ratio`, ...), and:
-\cgalNamedParamsBegin
-\cgalParam{`callback`, progress in [0\, 1]; returning `false` cancels (an empty result), `std::function<bool(double)>`, none}
-\cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
-\cgalParam{`parameters::maximum_number_of_symmetries`, modes extracted, `std::size_t`, 30}
-\cgalNamedParamsEnd
-\param statistics if not null, receives what was measured
-
-\throws std::invalid_argument on invalid input (see `sample_surface()`).
-*/
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class OutputIterator,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
-OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
-                                 const NamedParameters& np = CGAL::parameters::default_values(),
-                                 Detection_statistics* statistics = nullptr)
+// The pipeline after sampling, for meshes and point sets alike: `sample`
+// returns the Sample_set, `make_surface()` the surface the extraction works
+// on (Surface_index or Point_set_index).
+template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class OutputIterator, class NamedParameters>
+OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, OutputIterator out,
+                                 const NamedParameters& np, Detection_statistics* statistics)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -96,8 +63,6 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   const double minimum_area = choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), parameters::defaults::minimum_area_ratio);
   const std::size_t maximum = choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetries), parameters::defaults::maximum_number_of_symmetries);
   const bool rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
   auto progress = [&](double x) { return !callback || callback(x); };
   Detection_statistics stats;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
@@ -105,7 +70,7 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   };
 
   auto t0 = Clock::now();
-  const Sample_set samples = sample_surface<ConcurrencyTag>(mesh, np);
+  const Sample_set samples = sample();
   auto t1 = Clock::now();
   stats.timings_ms[0] = ms(t0, t1);
   stats.samples = samples.samples.size();
@@ -131,8 +96,12 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   // noisy vote of a translation is a small rotation whose translation across
   // its axis does not count, and translations would not separate. The input
   // is centred and scaled first, so only rotations of the frame remain, and
-  // under those the metric is invariant for any epsilon.
-  const Adjoint_invariant_metric<> metric(1., 1., 10., parameters::defaults::clustering_epsilon);
+  // under those the metric is invariant for any epsilon. The log-scale of a
+  // vote (a ratio of curvatures) is about as noisy as its rotation (0.1), so
+  // gamma = 1 weighs them alike: with gamma = 10 the votes of a similarity
+  // spread over three kernel sizes along s and form no mode.
+  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma,
+                                         parameters::defaults::clustering_epsilon);
   const std::vector<Cluster> clusters = cluster_transformations<ConcurrencyTag>(cloud, np, metric, &stats.kernel_size);
   auto t3 = Clock::now();
   stats.timings_ms[2] = ms(t2, t3);
@@ -144,7 +113,7 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   }
 
   // ---- extraction ----------------------------------------------------------
-  const internal::Surface_index surface(mesh, vpm);
+  const auto surface = make_surface();
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for(const Eigen::Vector3d& p : samples.support) {
     lo = lo.cwiseMin(p);
@@ -152,6 +121,10 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   }
   stats.bbox_diagonal = (hi - lo).norm();
   const Sim3_log_map<> lie;
+  // about 4000 faces (points), evenly strided, to tell how much of the surface a transformation maps
+  std::vector<std::size_t> probes_faces;
+  for(std::size_t f = 0; f < surface.number_of_faces(); f += (std::max<std::size_t>)(1, surface.number_of_faces() / 4000))
+    probes_faces.push_back(f);
   const Eigen::Matrix4d N = cloud.normalization, N_inv = N.inverse();
   const double tolerance = 0.01 * samples.scale;
   // points to compare two transformations on (a strided subset of the support)
@@ -180,15 +153,77 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
       const bool forward = (t.log - cluster.center).squaredNorm() <= (t.log + cluster.center).squaredNorm();
       seeds.push_back(samples.samples[forward ? t.source : t.target].face);
     }
-    std::vector<std::size_t> region = internal::grow_region(surface, T, seeds, 3. * tolerance);
+    std::vector<std::size_t> region = grow_region(surface, T, seeds, 3. * tolerance);
     for(int round = 0; round < 2 && region.size() >= 4; ++round) {
-      T = internal::refine(surface, T, internal::region_points(surface, region), cloud.mirror, !rigid_only, 5);
-      region = internal::grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
+      T = refine(surface, T, region_points(surface, region), !rigid_only, 5);
+      region = grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
+    }
+    // The sides of an extrusion or a gear do not hold a slide along the axis
+    // of a rotation (in the plane of a reflection), which refinement may then
+    // keep: the rotation (reflection) without it wins when its region is no
+    // smaller (the end faces hold it).
+    {
+      Symmetry probe;
+      probe.matrix = T;
+      classify(probe, samples.scale);
+      if(probe.kind == Symmetry_kind::screw || probe.kind == Symmetry_kind::glide_reflection) {
+        Eigen::Matrix4d simpler = T;
+        simpler.topRightCorner<3, 1>() -= probe.vector;
+        const std::vector<std::size_t> other = grow_region(surface, simpler, seeds, tolerance);
+        double area = 0, other_area = 0;
+        for(std::size_t f : region)
+          area += surface.area(f);
+        for(std::size_t f : other)
+          other_area += surface.area(f);
+        if(other_area >= area) {
+          T = simpler;
+          region = other;
+        }
+      }
+    }
+    // A slide that the region does not resist (its point-to-plane system is
+    // singular along it: the flanks of a gear slide along its axis) may have
+    // been left in by the votes: the slide, by up to 16 tolerances either
+    // way, that maps the most of the surface (probes) wins, if it gains 2%.
+    {
+      Alignment_system system;
+      Eigen::Matrix<double, 7, 1> motion;
+      if(weak_motion(surface, T, region_points(surface, region), !rigid_only, 1e-3, system, motion)) {
+        auto mapped = [&](const Eigen::Matrix4d& S) {
+          const Eigen::Matrix3d normal_map = Eigen::Matrix3d(S.topLeftCorner<3, 3>()).inverse().transpose();
+          double a = 0;
+          for(std::size_t f : probes_faces) {
+            const Eigen::Vector3d c = surface.centroid(f), q = (S * c.homogeneous()).head<3>();
+            const auto hit = surface.near_face(q);
+            if(hit.first <= tolerance && (normal_map * surface.normal(f)).normalized().dot(surface.normal(hit.second)) > 0.5)
+              a += surface.area(f);
+          }
+          return a;
+        };
+        const double here = mapped(T);
+        double best = here;
+        Eigen::Matrix4d best_T = T;
+        for(int k = 1; k <= 16; ++k)
+          for(int sign = -1; sign <= 1; sign += 2) {
+            const Eigen::Matrix4d S = system.step(Eigen::Matrix<double, 7, 1>(sign * k * tolerance * motion)) * T;
+            const double a = mapped(S);
+            if(a > best) {
+              best = a;
+              best_T = S;
+            }
+          }
+        if(best > 1.02 * here) {
+          T = best_T;
+          region = grow_region(surface, T, seeds, tolerance);
+          T = refine(surface, T, region_points(surface, region), !rigid_only, 5);
+          region = grow_region(surface, T, seeds, tolerance);
+        }
+      }
     }
     // refinement may pull a weak mode to the identity, which holds everywhere
     // and is no symmetry: it must move its region by a tenth of the scale
     {
-      const std::vector<Eigen::Vector3d> points = internal::region_points(surface, region);
+      const std::vector<Eigen::Vector3d> points = region_points(surface, region);
       double moved = 0;
       for(const Eigen::Vector3d& p : points)
         moved += ((T * p.homogeneous()).head<3>() - p).norm();
@@ -201,11 +236,27 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
     for(std::size_t f : region)
       s.region_area += surface.area(f);
     s.area_rel = s.region_area / surface.total_area();
-    if(s.area_rel < minimum_area)
+    // the smaller of the region and its image must be a region: a similarity
+    // that shrinks a region onto a spot fits it trivially
+    const double w2 = std::pow(std::abs(T.topLeftCorner<3, 3>().determinant()), 2. / 3.);
+    if(s.area_rel * (std::min)(1., w2) < minimum_area)
       return false;
-    s.rms_error = internal::rms_distance(surface, T, internal::region_points(surface, region));
+    const std::vector<double> errors = distances(surface, T, region_points(surface, region));
+    double sum = 0;
+    std::size_t close = 0;
+    for(double e : errors) {
+      sum += e * e;
+      close += e <= 0.5 * tolerance ? 1 : 0;
+    }
+    s.rms_error = errors.empty() ? 0. : std::sqrt(sum / errors.size());
+    // An accidental partial symmetry (two parts that happen to cross within
+    // the tolerance) spreads its errors over the band: RMS about half of it,
+    // and only 45-77% of the region within half of it. A true one, even
+    // under noise of a third of the band, keeps 80% there.
+    if(s.rms_error > 0.3 * tolerance && close < 0.8 * errors.size())
+      return false;
     s.rms_error_rel = stats.bbox_diagonal > 0 ? s.rms_error / stats.bbox_diagonal : 0.;
-    internal::classify(s, samples.scale);
+    classify(s, samples.scale);
     const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
     s.log = lie.log(improper ? Eigen::Matrix4d(cloud.mirror * T) : T);
     return true;
@@ -254,6 +305,118 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   for(Symmetry& s : found)
     *out++ = std::move(s);
   return out;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+detects the partial, local and global symmetries of the triangle mesh `mesh`
+and writes them, as `Symmetry` objects sorted by votes, to `out`.
+
+Chains `sample_surface()`, `pair_samples()` and `cluster_transformations()`,
+then extracts each of the most-voted modes: the symmetric region is grown
+over the faces from those of the mode's votes (faces whose centroid the
+transformation maps within 1% of the input's scale onto the surface, with
+agreeing normals), the transformation is refined on it (ICP, keeping a
+reflection a reflection) and the region regrown; a screw (glide reflection)
+whose rotation (reflection) alone holds on a region at least as large becomes
+that rotation (reflection), since refinement cannot fix a slide that only
+small parts of the region resist (the end faces of a gear); the RMS error and area are
+measured there. Symmetries whose region (or its image, if smaller) covers
+less than `minimum_area_ratio` of the surface are dropped, and so are accidental partial symmetries: those
+whose RMS error exceeds 30% of the tolerance while less than 80% of their
+region maps within half of it (parts that merely cross each other within
+the tolerance spread their errors over it); and duplicates (the same transformation or its
+inverse, found twice) merged: their votes add up, and the extraction with the
+larger region is kept. Every threshold is relative to the input's
+invariant scale, so moving, rotating or scaling the input gives the same
+symmetries, conjugated.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
+\tparam OutputIterator an output iterator accepting `Symmetry`
+
+\param mesh the input
+\param out where the symmetries go
+\param np the named parameters of the stages (`number_of_samples`, `random_seed`,
+`parameters::rigid_only`, `parameters::reflections`, `parameters::kernel_size_ratio`, ...), and:
+\cgalNamedParamsBegin
+\cgalParam{`callback`, progress in [0\, 1]; returning `false` cancels (an empty result), `std::function<bool(double)>`, none}
+\cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
+\cgalParam{`parameters::maximum_number_of_symmetries`, modes extracted, `std::size_t`, 30}
+\cgalNamedParamsEnd
+\param statistics if not null, receives what was measured
+
+\throws std::invalid_argument on invalid input (see `sample_surface()`).
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<!internal::is_point_range<PolygonMesh>::value, int> = 0
+#endif
+          >
+OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
+                                 const NamedParameters& np = CGAL::parameters::default_values(),
+                                 Detection_statistics* statistics = nullptr)
+{
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, mesh));
+  return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(mesh, np); },
+                                                     [&] { return internal::Surface_index(mesh, vpm); }, out, np, statistics);
+}
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+detects the partial, local and global symmetries of a point set with
+oriented normals and writes them, as `Symmetry` objects sorted by votes, to
+`out`: the same pipeline as `detect_symmetries()` for a mesh, on the samples
+of `sample_surface()` for a point set. The surface near a point is its
+tangent plane, a point stands for the disk of its 8 nearest neighbours, and
+regions grow over the 8-nearest-neighbour graph: `Symmetry::region_faces`
+holds indices of points (in iteration order), and areas are those of the
+disks.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam PointRange a model of `ConstRange` (it must have an `iterator` type)
+\tparam OutputIterator an output iterator accepting `Symmetry`
+
+\param points the input
+\param out where the symmetries go
+\param np `point_map` and `normal_map` (required), and the named parameters of `detect_symmetries()` for a mesh
+\param statistics if not null, receives what was measured
+
+\throws std::invalid_argument on invalid input (see `sample_surface()` for point sets).
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class OutputIterator, class NamedParameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<internal::is_point_range<PointRange>::value, int> = 0
+#endif
+          >
+OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, const NamedParameters& np,
+                                 Detection_statistics* statistics = nullptr)
+{
+  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
+  static_assert(Helper::has_normal_map(), "detect_symmetries: a point set needs oriented normals (the normal_map named parameter)");
+  auto make_surface = [&] {
+    const auto point_map = Helper::get_const_point_map(points, np);
+    const auto normal_map = Helper::get_normal_map(points, np);
+    std::vector<Eigen::Vector3d> positions, normals;
+    for(const auto& x : points) {
+      const auto& q = get(point_map, x);
+      const auto& n = get(normal_map, x);
+      positions.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+      normals.push_back(Eigen::Vector3d(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())).normalized());
+    }
+    return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag());
+  };
+  return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(points, np); },
+                                                     make_surface, out, np, statistics);
 }
 
 } // namespace Symmetry_detection

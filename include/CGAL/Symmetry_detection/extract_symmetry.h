@@ -13,6 +13,7 @@
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -35,7 +36,10 @@ namespace Symmetry_detection {
 namespace internal {
 
 // The input surface as the extraction needs it: a double-precision copy with
-// face adjacency, centroids, normals and areas, and an AABB tree.
+// face adjacency, centroids, normals and areas, and an AABB tree. The
+// extraction sees a surface as elements (faces here, points in
+// Point_set_index) with a centroid, a normal, an area and neighbours, and
+// two queries: closest() and near_face().
 class Surface_index
 {
 public:
@@ -134,10 +138,101 @@ private:
   double m_total_area = 0;
 };
 
+// A point set with oriented normals as the extraction needs it (the
+// interface of Surface_index): each point is an element, standing for the
+// disk that holds its 8 nearest neighbours, which are its neighbours; the
+// surface near a point is its tangent plane.
+class Point_set_index
+{
+public:
+  typedef CGAL::Simple_cartesian<double> Kernel;
+  typedef boost::tuple<Kernel::Point_3, std::size_t> Entry;
+  typedef CGAL::Search_traits_adapter<Entry, CGAL::Nth_of_tuple_property_map<0, Entry>, CGAL::Search_traits_3<Kernel> > Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  static constexpr unsigned int k = 8;
+
+  template <class ConcurrencyTag>
+  Point_set_index(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, ConcurrencyTag)
+    : m_points(std::move(points)), m_normals(std::move(normals)), m_areas(m_points.size(), 0.),
+      m_neighbors(m_points.size() * k, m_points.size())
+  {
+    std::vector<Entry> entries;
+    for(std::size_t i = 0; i < m_points.size(); ++i)
+      entries.emplace_back(to_point(m_points[i]), i);
+    m_tree.insert(entries.begin(), entries.end());
+    m_tree.build();
+    const unsigned int n = static_cast<unsigned int>((std::min<std::size_t>)(k, m_points.size() - 1));
+    std::vector<std::size_t> slots(m_points.size());
+    for(std::size_t i = 0; i < slots.size(); ++i)
+      slots[i] = i;
+    if(n > 0)
+      CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t i) {
+        Search search(m_tree, to_point(m_points[i]), n + 1);
+        double r2 = 0;
+        std::size_t j = 0;
+        for(const auto& neighbor : search) {
+          const std::size_t id = boost::get<1>(neighbor.first);
+          r2 = (std::max)(r2, neighbor.second);
+          if(id != i && j < k)
+            m_neighbors[i * k + j++] = id;
+        }
+        m_areas[i] = M_PI * r2 / n;
+        return true;
+      });
+    for(double a : m_areas)
+      m_total_area += a;
+  }
+
+  std::size_t number_of_faces() const { return m_points.size(); }
+  const Eigen::Vector3d& centroid(std::size_t f) const { return m_points[f]; }
+  const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
+  double area(std::size_t f) const { return m_areas[f]; }
+  double total_area() const { return m_total_area; }
+
+  // the projection of p on the tangent plane of its nearest point (the point
+  // itself beyond that point's disk), and that point
+  std::pair<Eigen::Vector3d, std::size_t> closest(const Eigen::Vector3d& p) const
+  {
+    const std::size_t f = nearest(p);
+    const double along = (p - m_points[f]).dot(m_normals[f]);
+    const double across2 = (p - m_points[f]).squaredNorm() - along * along;
+    return {across2 <= m_areas[f] ? Eigen::Vector3d(p - along * m_normals[f]) : m_points[f], f};
+  }
+
+  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p) const
+  {
+    const auto hit = closest(p);
+    return {(hit.first - p).norm(), hit.second};
+  }
+
+  template <class F>
+  void for_each_neighbor(std::size_t f, F&& visit) const
+  {
+    for(std::size_t j = 0; j < k; ++j)
+      if(m_neighbors[f * k + j] < m_points.size())
+        visit(m_neighbors[f * k + j]);
+  }
+
+private:
+  static Kernel::Point_3 to_point(const Eigen::Vector3d& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); }
+  std::size_t nearest(const Eigen::Vector3d& p) const
+  {
+    Search search(m_tree, to_point(p), 1);
+    return boost::get<1>(search.begin()->first);
+  }
+
+  std::vector<Eigen::Vector3d> m_points, m_normals;
+  std::vector<double> m_areas;
+  std::vector<std::size_t> m_neighbors; // k per point, m_points.size() where absent
+  Search::Tree m_tree;
+  double m_total_area = 0;
+};
+
 // Faces reachable from the seeds whose centroid T maps within `tolerance` of
 // the surface (`Surface_index::near_face()`), with the mapped normal agreeing
 // with the surface's there.
-inline std::vector<std::size_t> grow_region(const Surface_index& surface, const Eigen::Matrix4d& T,
+template <class Surface>
+std::vector<std::size_t> grow_region(const Surface& surface, const Eigen::Matrix4d& T,
                                             const std::vector<std::size_t>& seeds, double tolerance)
 {
   // normals map by L^-T: on a consistently oriented surface the image of an
@@ -149,7 +244,7 @@ inline std::vector<std::size_t> grow_region(const Surface_index& surface, const 
   auto test = [&](std::size_t f) {
     if(state[f])
       return;
-    const Eigen::Vector3d q = (T * surface.centroid(f).homogeneous()).head<3>();
+    const Eigen::Vector3d c = surface.centroid(f), q = (T * c.homogeneous()).head<3>();
     const auto hit = surface.near_face(q);
     const Eigen::Vector3d n = (normal_map * surface.normal(f)).normalized();
     const bool ok = hit.first <= tolerance && n.dot(surface.normal(hit.second)) > 0.5;
@@ -172,7 +267,8 @@ inline std::vector<std::size_t> grow_region(const Surface_index& surface, const 
 
 // Points of the region (face centroids, at most ~2000 of them, evenly
 // strided) to refine T and measure its error on.
-inline std::vector<Eigen::Vector3d> region_points(const Surface_index& surface, const std::vector<std::size_t>& region)
+template <class Surface>
+std::vector<Eigen::Vector3d> region_points(const Surface& surface, const std::vector<std::size_t>& region)
 {
   std::vector<Eigen::Vector3d> points;
   const std::size_t stride = (std::max<std::size_t>)(1, region.size() / 2000);
@@ -181,82 +277,128 @@ inline std::vector<Eigen::Vector3d> region_points(const Surface_index& surface, 
   return points;
 }
 
+// The linearised alignment of T p (p among `points`, after `reflection` for
+// orientation-reversing T) to the surface: Gauss-Newton normal equations
+// H x = -g in x = (rotation * L, translation, log-scale * L) about the
+// centroid c of the mapped points, L their RMS distance to it (all columns in
+// length units). Point-to-plane residuals, plus point-to-point ones of weight
+// `w_point` (0 for none).
+struct Alignment_system
+{
+  Eigen::Matrix<double, 7, 7> H = Eigen::Matrix<double, 7, 7>::Zero();
+  Eigen::Matrix<double, 7, 1> g = Eigen::Matrix<double, 7, 1>::Zero();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double L = 0;
+
+  // the motion x, applied on the left of the transformation
+  Eigen::Matrix4d step(const Eigen::Matrix<double, 7, 1>& x) const
+  {
+    const Eigen::Vector3d delta = x.head<3>() / L, tau = x.segment<3>(3);
+    Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
+    S.topLeftCorner<3, 3>() = std::exp(x[6] / L) *
+        Eigen::AngleAxisd(delta.norm(), delta.norm() > 0 ? Eigen::Vector3d(delta.normalized()) : Eigen::Vector3d::UnitX()).toRotationMatrix();
+    S.topRightCorner<3, 1>() = c + tau - S.topLeftCorner<3, 3>() * c;
+    return S;
+  }
+};
+
+template <class Surface>
+Alignment_system linearise(const Surface& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points,
+                           double w_point)
+{
+  Alignment_system a;
+  std::vector<Eigen::Vector3d> m(points.size());
+  for(std::size_t k = 0; k < points.size(); ++k) {
+    m[k] = (T * points[k].homogeneous()).head<3>();
+    a.c += m[k];
+  }
+  a.c /= static_cast<double>(points.size());
+  double L2 = 0;
+  for(const Eigen::Vector3d& x : m)
+    L2 += (x - a.c).squaredNorm();
+  a.L = std::sqrt(L2 / points.size()) + 1e-300;
+  auto add = [&](const Eigen::Matrix<double, 7, 1>& J, double r, double w) {
+    a.H += w * J * J.transpose();
+    a.g += w * J * r;
+  };
+  for(std::size_t k = 0; k < points.size(); ++k) {
+    const auto hit = surface.closest(m[k]);
+    const Eigen::Vector3d& normal = surface.normal(hit.second);
+    const Eigen::Vector3d d = m[k] - a.c, e = m[k] - hit.first;
+    Eigen::Matrix<double, 7, 1> J;
+    J << d.cross(normal) / a.L, normal, d.dot(normal) / a.L;
+    add(J, e.dot(normal), 1.);
+    if(w_point > 0)
+      for(int axis = 0; axis < 3; ++axis) { // point to point, each coordinate
+        const Eigen::Vector3d u = Eigen::Vector3d::Unit(axis);
+        J << d.cross(u) / a.L, u, d.dot(u) / a.L;
+        add(J, e[axis], w_point * w_point);
+      }
+  }
+  return a;
+}
+
 // ICP: T <- argmin of the point-to-plane distances of T p to the surface
 // (plus a tenth of the point-to-point ones, which hold the sliding directions
 // of a plane or a surface of revolution) over proper similarities (or rigid
-// motions), applied after `reflection` for orientation-reversing T. Each step
-// solves the problem linearised about T (Gauss-Newton, regularised);
-// point-to-plane converges in a few steps where point-to-point slides slowly.
-inline Eigen::Matrix4d refine(const Surface_index& surface, Eigen::Matrix4d T, const std::vector<Eigen::Vector3d>& points,
-                              const Eigen::Matrix4d& reflection, bool with_scale, int iterations)
+// motions) composed on the left of T, so that a reflection stays one.
+// Each step solves the problem linearised about T (Gauss-Newton,
+// regularised); point-to-plane converges in a few steps where point-to-point
+// slides slowly.
+template <class Surface>
+Eigen::Matrix4d refine(const Surface& surface, Eigen::Matrix4d T, const std::vector<Eigen::Vector3d>& points,
+                       bool with_scale, int iterations)
 {
   if(points.size() < 4)
     return T;
-  const bool mirrored = T.topLeftCorner<3, 3>().determinant() < 0;
-  std::vector<Eigen::Vector3d> src(points.size());
-  for(std::size_t k = 0; k < points.size(); ++k)
-    src[k] = mirrored ? Eigen::Vector3d((reflection * points[k].homogeneous()).head<3>()) : points[k];
-  Eigen::Matrix4d A = mirrored ? Eigen::Matrix4d(T * reflection) : T; // reflection is its own inverse
   const int n = with_scale ? 7 : 6;
-  const double w_point = 0.1;
   for(int it = 0; it < iterations; ++it) {
-    std::vector<Eigen::Vector3d> m(src.size()), q(src.size()), normal(src.size());
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for(std::size_t k = 0; k < src.size(); ++k) {
-      m[k] = (A * src[k].homogeneous()).head<3>();
-      c += m[k];
-    }
-    c /= static_cast<double>(src.size());
-    double L2 = 0;
-    for(std::size_t k = 0; k < src.size(); ++k) {
-      const auto hit = surface.closest(m[k]);
-      q[k] = hit.first;
-      normal[k] = surface.normal(hit.second);
-      L2 += (m[k] - c).squaredNorm();
-    }
-    const double L = std::sqrt(L2 / src.size()) + 1e-300; // rotation and scale columns in length units
-    Eigen::Matrix<double, 7, 7> H = Eigen::Matrix<double, 7, 7>::Zero();
-    Eigen::Matrix<double, 7, 1> g = Eigen::Matrix<double, 7, 1>::Zero();
-    auto add = [&](const Eigen::Matrix<double, 7, 1>& J, double r, double w) {
-      H += w * J * J.transpose();
-      g += w * J * r;
-    };
-    for(std::size_t k = 0; k < src.size(); ++k) {
-      const Eigen::Vector3d d = m[k] - c, e = m[k] - q[k];
-      Eigen::Matrix<double, 7, 1> J;
-      J << d.cross(normal[k]) / L, normal[k], d.dot(normal[k]) / L;
-      add(J, e.dot(normal[k]), 1.);
-      for(int axis = 0; axis < 3; ++axis) { // point to point, each coordinate
-        const Eigen::Vector3d u = Eigen::Vector3d::Unit(axis);
-        J << d.cross(u) / L, u, d.dot(u) / L;
-        add(J, e[axis], w_point * w_point);
-      }
-    }
-    const double lambda = 1e-9 * H.trace() + 1e-300;
-    const Eigen::MatrixXd Hn = H.topLeftCorner(n, n) + lambda * Eigen::MatrixXd::Identity(n, n);
-    const Eigen::VectorXd x = Hn.ldlt().solve(Eigen::VectorXd(-g.head(n)));
+    const Alignment_system a = linearise(surface, T, points, 0.1);
+    const double lambda = 1e-9 * a.H.trace() + 1e-300;
+    const Eigen::MatrixXd Hn = a.H.topLeftCorner(n, n) + lambda * Eigen::MatrixXd::Identity(n, n);
+    const Eigen::VectorXd x = Hn.ldlt().solve(Eigen::VectorXd(-a.g.head(n)));
     if(!x.allFinite())
       break;
-    const Eigen::Vector3d delta = x.head<3>() / L, tau = x.segment<3>(3);
-    const double sigma = with_scale ? x[6] / L : 0.;
-    Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
-    step.topLeftCorner<3, 3>() = std::exp(sigma) * Eigen::AngleAxisd(delta.norm(), delta.norm() > 0 ? Eigen::Vector3d(delta.normalized()) : Eigen::Vector3d::UnitX()).toRotationMatrix();
-    step.topRightCorner<3, 1>() = c + tau - step.topLeftCorner<3, 3>() * c;
-    A = step * A;
-    if(x.norm() < 1e-10 * L)
+    Eigen::Matrix<double, 7, 1> x7 = Eigen::Matrix<double, 7, 1>::Zero();
+    x7.head(n) = x;
+    T = a.step(x7) * T;
+    if(x.norm() < 1e-10 * a.L)
       break;
   }
-  return mirrored ? Eigen::Matrix4d(A * reflection) : A;
+  return T;
 }
 
-inline double rms_distance(const Surface_index& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points)
+// The motion that the point-to-plane alignment of T on `points` does not
+// resist (the slide along an extrusion, the turn of a surface of
+// revolution): the unit eigenvector of the smallest eigenvalue of H, when it
+// is below `ratio` of the mean one; with the system it belongs to.
+template <class Surface>
+bool weak_motion(const Surface& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points,
+                 bool with_scale, double ratio, Alignment_system& system, Eigen::Matrix<double, 7, 1>& motion)
 {
-  double sum = 0;
+  if(points.size() < 8)
+    return false;
+  system = linearise(surface, T, points, 0.);
+  const int n = with_scale ? 7 : 6;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Eigen::MatrixXd(system.H.topLeftCorner(n, n)));
+  if(eigen.info() != Eigen::Success || !(eigen.eigenvalues()[0] < ratio * eigen.eigenvalues().sum() / n))
+    return false;
+  motion.setZero();
+  motion.head(n) = eigen.eigenvectors().col(0);
+  return true;
+}
+
+// distances from T p to the surface, for the points p
+template <class Surface>
+std::vector<double> distances(const Surface& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points)
+{
+  std::vector<double> d;
+  d.reserve(points.size());
   for(const Eigen::Vector3d& p : points) {
     const Eigen::Vector3d q = (T * p.homogeneous()).head<3>();
-    sum += (surface.closest(q).first - q).squaredNorm();
+    d.push_back((surface.closest(q).first - q).norm());
   }
-  return points.empty() ? 0. : std::sqrt(sum / points.size());
+  return d;
 }
 
 } // namespace internal

@@ -55,6 +55,8 @@ constexpr double kernel_size_ratio = 0.02;        ///< `kernel_size_ratio`
 constexpr std::size_t number_of_seeds = 2000;     ///< `number_of_seeds`
 /// regulariser \f$ \varepsilon \f$ of the metric `detect_symmetries()` clusters with (radians)
 constexpr double clustering_epsilon = 0.02;
+/// weight \f$ \gamma \f$ of the log-scale in the metric `detect_symmetries()` clusters with
+constexpr double clustering_gamma = 1.0;
 constexpr double minimum_area_ratio = 0.02;       ///< `minimum_area_ratio`
 constexpr std::size_t maximum_number_of_symmetries = 30; ///< `maximum_number_of_symmetries`
 } // namespace defaults

@@ -9,11 +9,10 @@
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Kd_tree.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Symmetry_detection/internal/jet_frames.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/for_each.h>
@@ -22,10 +21,24 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <numeric>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Symmetry_detection {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// A point range (a container of points, e.g. `std::vector` or
+// `CGAL::Point_set_3`) rather than a mesh: the overloads of the stages for
+// point sets are chosen on it. CGAL's mesh types have no `iterator` type.
+template <class T, class = void>
+struct is_point_range : std::false_type {};
+template <class T>
+struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval<const T&>().begin())> > : std::true_type {};
+} // namespace internal
+/// \endcond
 
 /*!
 \ingroup PkgSymmetryDetectionRef
@@ -69,32 +82,18 @@ the result does not depend on it.
 triangle, a non-finite coordinate or zero total area, or a parameter is out of range.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<!internal::is_point_range<PolygonMesh>::value, int> = 0
+#endif
+          >
 Sample_set sample_surface(const PolygonMesh& mesh,
                           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-
-  const std::size_t n_samples = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_samples), parameters::defaults::number_of_samples);
-  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  const std::size_t n_neighbors = choose_parameter(get_parameter(np, internal_np::number_of_neighbors), parameters::defaults::number_of_neighbors);
-  const std::size_t degree_fitting = choose_parameter(get_parameter(np, CGAL::internal_np::degree_fitting), 2);
-  const std::size_t degree_monge = choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), 2);
-  const double umbilic_ratio = choose_parameter(get_parameter(np, internal_np::umbilic_ratio), parameters::defaults::umbilic_ratio);
-  const double flatness = choose_parameter(get_parameter(np, internal_np::flatness_threshold), parameters::defaults::flatness_threshold);
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, mesh));
-
-  if(n_samples == 0)
-    throw std::invalid_argument("sample_surface: number_of_samples must be positive");
-  if(degree_monge < 1 || degree_fitting < degree_monge || degree_fitting > 4)
-    throw std::invalid_argument("sample_surface: need 1 <= degree_monge <= degree_fitting <= 4");
-  const std::size_t min_points = (degree_fitting + 1) * (degree_fitting + 2) / 2;
-  if(n_neighbors < min_points + 1)
-    throw std::invalid_argument("sample_surface: number_of_neighbors is too small for the jet degree");
-  if(!(umbilic_ratio > 0 && umbilic_ratio <= 1) || !(flatness >= 0))
-    throw std::invalid_argument("sample_surface: umbilic_ratio must be in (0, 1], flatness_threshold >= 0");
+  const internal::Sampling_parameters p(np);
+  const std::size_t n_samples = p.n_samples;
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, mesh));
 
   // ---- triangles, areas, centroid and invariant scale ----------------------
   struct Triangle { Eigen::Vector3d a, b, c, normal; double area; };
@@ -144,7 +143,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     throw std::invalid_argument("sample_surface: the surface is degenerate (zero extent)");
 
   // ---- area-uniform sampling with our own seeded generator ------------------
-  internal::Random_generator rng(seed);
+  internal::Random_generator rng(p.seed);
   auto draw = [&](std::size_t& face) {
     const double x = rng.uniform() * result.area;
     face = std::min<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin(),
@@ -158,81 +157,152 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     s.point = draw(s.face);
   result.drawn = n_samples;
 
-  // Dense support for the jet fits: k nearest neighbours in it cover a disk
-  // whose radius is proportional to sqrt(area / density): scale invariant.
-  const std::size_t n_support = (std::max<std::size_t>)(30000, 8 * n_samples);
-  typedef CGAL::Simple_cartesian<double> Local_kernel;
-  typedef Local_kernel::Point_3 Local_point;
-  typedef CGAL::Search_traits_3<Local_kernel> Search_traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Search_traits> Neighbor_search;
-  typedef Neighbor_search::Tree Tree;
-  std::vector<Local_point> support;
+  // dense support for the jet fits
+  const std::size_t n_support = p.support_size();
+  std::vector<internal::Jet_point> support;
   support.reserve(n_support);
   result.support.reserve(n_support);
   for(std::size_t i = 0; i < n_support; ++i) {
     std::size_t face;
-    const Eigen::Vector3d p = draw(face);
-    support.emplace_back(p.x(), p.y(), p.z());
-    result.support.push_back(p);
+    const Eigen::Vector3d q = draw(face);
+    support.push_back(internal::to_jet_point(q));
+    result.support.push_back(q);
   }
-  Tree tree(support.begin(), support.end());
+  internal::Jet_tree tree(support.begin(), support.end());
   tree.build();
 
   // ---- Monge jet fits (independent per sample: parallel when asked) --------
-  enum Status { KEPT, UMBILIC, FLAT, DEGENERATE };
-  std::vector<int> status(n_samples, DEGENERATE);
-  std::vector<std::size_t> indices(n_samples);
+  std::vector<Eigen::Vector3d> orientation(n_samples);
   for(std::size_t i = 0; i < n_samples; ++i)
-    indices[i] = i;
-  typedef CGAL::Monge_via_jet_fitting<Local_kernel> Monge_fitting;
-  CGAL::for_each<ConcurrencyTag>(indices, [&](std::size_t i) {
-    Sample& s = drawn[i];
-    const Local_point query(s.point.x(), s.point.y(), s.point.z());
-    std::vector<Local_point> points;
-    points.reserve(n_neighbors + 1);
-    points.push_back(query); // the fitting origin must come first
-    Neighbor_search search(tree, query, static_cast<unsigned int>(n_neighbors));
-    for(const auto& neighbor : search)
-      if(neighbor.second > 0)
-        points.push_back(neighbor.first);
-    if(points.size() < min_points + 1)
-      return true;
-    Monge_fitting fitting;
-    const typename Monge_fitting::Monge_form form =
-        fitting(points.begin(), points.end(), degree_fitting, degree_monge);
-    const double condition = fitting.condition_number();
-    if(!std::isfinite(condition) || condition > 1e12)
-      return true;
-    typename Monge_fitting::Monge_form oriented = form;
-    const Eigen::Vector3d& fn = triangles[s.face].normal;
-    oriented.comply_wrt_given_normal(Local_kernel::Vector_3(fn.x(), fn.y(), fn.z()));
-    auto to_eigen = [](const Local_kernel::Vector_3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
-    s.normal = to_eigen(oriented.normal_direction());
-    s.d_max = to_eigen(oriented.maximal_principal_direction());
-    s.d_min = to_eigen(oriented.minimal_principal_direction());
-    s.k_max = oriented.principal_curvatures(0);
-    s.k_min = oriented.principal_curvatures(1);
-    if(!(std::isfinite(s.k_max) && std::isfinite(s.k_min) && s.normal.allFinite() && s.d_max.allFinite()))
-      return true;
-    const double big = (std::max)(std::abs(s.k_max), std::abs(s.k_min));
-    const double small = (std::min)(std::abs(s.k_max), std::abs(s.k_min));
-    if(big * result.scale < flatness)
-      status[i] = FLAT;
-    else if(small > umbilic_ratio * big)
-      status[i] = UMBILIC;
-    else
-      status[i] = KEPT;
-    return true;
-  });
+    orientation[i] = triangles[drawn[i].face].normal;
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result);
+  return result;
+}
 
-  for(std::size_t i = 0; i < n_samples; ++i) {
-    switch(status[i]) {
-    case KEPT: result.samples.push_back(drawn[i]); break;
-    case UMBILIC: ++result.pruned_umbilic; break;
-    case FLAT: ++result.pruned_flat; break;
-    default: ++result.pruned_degenerate;
-    }
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+the same as `sample_surface()` for a mesh, on a point set with oriented
+normals (a scan, or the output of `CGAL::jet_estimate_normals()` and
+`CGAL::mst_orient_normals()`).
+
+Each point stands for the area of the disk that holds its 8 nearest
+neighbours (\f$ \pi r_8^2 / 8 \f$), which makes the scale, the centroid and
+the samples independent of the scan's density. The support of the jet fits
+is the point set itself, or a seeded random subset of
+\f$ \max(30000, 8 n) \f$ of its points for larger sets (\f$ n \f$ the number
+of samples), so that the fits cover the same relative neighbourhood as on a
+mesh. Samples are drawn among the support points with probability
+proportional to their area, and `Sample::face` is the index of the point in
+`points` (in iteration order).
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam PointRange a model of `ConstRange` (it must have an `iterator` type)
+
+\param points the input points
+\param np the named parameters of `sample_surface()` for a mesh (but `vertex_point_map`), and:
+\cgalNamedParamsBegin
+\cgalParam{`point_map`, the positions, a readable property map of the range's value type, `CGAL::Identity_property_map`}
+\cgalParam{`normal_map`, the oriented normals, a readable property map of the range's value type, required}
+\cgalNamedParamsEnd
+
+\throws std::invalid_argument if there is no point, a non-finite coordinate or
+normal, a zero normal, all points coincide, or a parameter is out of range.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
+          class NamedParameters = CGAL::parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<internal::is_point_range<PointRange>::value, int> = 0
+#endif
+          >
+Sample_set sample_surface(const PointRange& points,
+                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
+  static_assert(Helper::has_normal_map(), "sample_surface: a point set needs oriented normals (the normal_map named parameter)");
+  const internal::Sampling_parameters p(np);
+  const auto point_map = Helper::get_const_point_map(points, np);
+  const auto normal_map = Helper::get_normal_map(points, np);
+
+  std::vector<Eigen::Vector3d> position, normal;
+  for(const auto& x : points) {
+    const auto& q = get(point_map, x);
+    const auto& n = get(normal_map, x);
+    position.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    normal.emplace_back(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+    if(!position.back().allFinite() || !normal.back().allFinite())
+      throw std::invalid_argument("sample_surface: a point or a normal has a non-finite coordinate");
+    if(!(normal.back().squaredNorm() > 0))
+      throw std::invalid_argument("sample_surface: a point has a zero normal (estimate and orient normals first)");
+    normal.back().normalize();
   }
+  if(position.empty())
+    throw std::invalid_argument("sample_surface: the point set is empty");
+
+  // the support: every point, or a seeded random subset (partial Fisher-Yates)
+  internal::Random_generator rng(p.seed);
+  std::vector<std::size_t> ids(position.size());
+  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  if(ids.size() > p.support_size()) {
+    for(std::size_t k = 0; k < p.support_size(); ++k)
+      std::swap(ids[k], ids[k + rng.index(ids.size() - k)]);
+    ids.resize(p.support_size());
+    std::sort(ids.begin(), ids.end());
+  }
+  Sample_set result;
+  std::vector<internal::Jet_point> support;
+  for(std::size_t id : ids) {
+    support.push_back(internal::to_jet_point(position[id]));
+    result.support.push_back(position[id]);
+  }
+  internal::Jet_tree tree(support.begin(), support.end());
+  tree.build();
+
+  // the area each support point stands for
+  const unsigned int k_area = static_cast<unsigned int>((std::min<std::size_t>)(8, ids.size() - 1));
+  std::vector<double> area(ids.size(), 0.);
+  if(k_area > 0) {
+    std::vector<std::size_t> slots(ids.size());
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t i) {
+      internal::Jet_search search(tree, support[i], k_area + 1);
+      double r2 = 0;
+      for(const auto& neighbor : search)
+        r2 = (std::max)(r2, neighbor.second);
+      area[i] = M_PI * r2 / k_area;
+      return true;
+    });
+  }
+  std::vector<double> cumulative(ids.size());
+  for(std::size_t i = 0; i < ids.size(); ++i) {
+    result.area += area[i];
+    cumulative[i] = result.area;
+    result.centroid += area[i] * result.support[i];
+  }
+  if(!(result.area > 0) || !std::isfinite(result.area))
+    throw std::invalid_argument("sample_surface: the points span no area (all coincide, or too few)");
+  result.centroid /= result.area;
+  double second_moment = 0;
+  for(std::size_t i = 0; i < ids.size(); ++i)
+    second_moment += area[i] * (result.support[i] - result.centroid).squaredNorm();
+  result.scale = std::sqrt(second_moment / result.area);
+  if(!(result.scale > 0))
+    throw std::invalid_argument("sample_surface: the point set is degenerate (zero extent)");
+
+  // samples among the support points, in proportion to their area
+  std::vector<Sample> drawn(p.n_samples);
+  std::vector<Eigen::Vector3d> orientation(p.n_samples);
+  for(std::size_t k = 0; k < p.n_samples; ++k) {
+    const double x = rng.uniform() * result.area;
+    const std::size_t i = (std::min<std::size_t>)(std::upper_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin(),
+                                                  ids.size() - 1);
+    drawn[k].point = result.support[i];
+    drawn[k].face = ids[i];
+    orientation[k] = normal[ids[i]];
+  }
+  result.drawn = p.n_samples;
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result);
   return result;
 }
 
