@@ -401,18 +401,9 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, const NamedParameters& np,
                                  Detection_statistics* statistics = nullptr)
 {
-  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
-  static_assert(Helper::has_normal_map(), "detect_symmetries: a point set needs oriented normals (the normal_map named parameter)");
   auto make_surface = [&] {
-    const auto point_map = Helper::get_const_point_map(points, np);
-    const auto normal_map = Helper::get_normal_map(points, np);
     std::vector<Eigen::Vector3d> positions, normals;
-    for(const auto& x : points) {
-      const auto& q = get(point_map, x);
-      const auto& n = get(normal_map, x);
-      positions.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-      normals.push_back(Eigen::Vector3d(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())).normalized());
-    }
+    internal::point_set_coordinates(points, np, positions, normals);
     return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag());
   };
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(points, np); },

@@ -37,6 +37,30 @@ template <class T, class = void>
 struct is_point_range : std::false_type {};
 template <class T>
 struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval<const T&>().begin())> > : std::true_type {};
+
+// The positions and unit normals of a point range (point_map, normal_map).
+template <class PointRange, class NamedParameters>
+void point_set_coordinates(const PointRange& points, const NamedParameters& np, std::vector<Eigen::Vector3d>& positions,
+                           std::vector<Eigen::Vector3d>& normals)
+{
+  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
+  static_assert(Helper::has_normal_map(), "a point set needs oriented normals (the normal_map named parameter)");
+  const auto point_map = Helper::get_const_point_map(points, np);
+  const auto normal_map = Helper::get_normal_map(points, np);
+  for(const auto& x : points) {
+    const auto& q = get(point_map, x);
+    const auto& n = get(normal_map, x);
+    positions.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    normals.emplace_back(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+    if(!positions.back().allFinite() || !normals.back().allFinite())
+      throw std::invalid_argument("sample_surface: a point or a normal has a non-finite coordinate");
+    if(!(normals.back().squaredNorm() > 0))
+      throw std::invalid_argument("sample_surface: a point has a zero normal (estimate and orient normals first)");
+    normals.back().normalize();
+  }
+  if(positions.empty())
+    throw std::invalid_argument("sample_surface: the point set is empty");
+}
 } // namespace internal
 /// \endcond
 
@@ -219,26 +243,9 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
 Sample_set sample_surface(const PointRange& points,
                           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
-  static_assert(Helper::has_normal_map(), "sample_surface: a point set needs oriented normals (the normal_map named parameter)");
   const internal::Sampling_parameters p(np);
-  const auto point_map = Helper::get_const_point_map(points, np);
-  const auto normal_map = Helper::get_normal_map(points, np);
-
   std::vector<Eigen::Vector3d> position, normal;
-  for(const auto& x : points) {
-    const auto& q = get(point_map, x);
-    const auto& n = get(normal_map, x);
-    position.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-    normal.emplace_back(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
-    if(!position.back().allFinite() || !normal.back().allFinite())
-      throw std::invalid_argument("sample_surface: a point or a normal has a non-finite coordinate");
-    if(!(normal.back().squaredNorm() > 0))
-      throw std::invalid_argument("sample_surface: a point has a zero normal (estimate and orient normals first)");
-    normal.back().normalize();
-  }
-  if(position.empty())
-    throw std::invalid_argument("sample_surface: the point set is empty");
+  internal::point_set_coordinates(points, np, position, normal);
 
   // the support: every point, or a seeded random subset (partial Fisher-Yates)
   internal::Random_generator rng(p.seed);
