@@ -170,12 +170,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
         Eigen::Matrix4d simpler = T;
         simpler.topRightCorner<3, 1>() -= probe.vector;
         const std::vector<std::size_t> other = grow_region(surface, simpler, seeds, tolerance);
-        double area = 0, other_area = 0;
-        for(std::size_t f : region)
-          area += surface.area(f);
-        for(std::size_t f : other)
-          other_area += surface.area(f);
-        if(other_area >= area) {
+        if(area_of(surface, other) >= area_of(surface, region)) {
           T = simpler;
           region = other;
         }
@@ -192,12 +187,8 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
         auto mapped = [&](const Eigen::Matrix4d& S) {
           const Eigen::Matrix3d normal_map = Eigen::Matrix3d(S.topLeftCorner<3, 3>()).inverse().transpose();
           double a = 0;
-          for(std::size_t f : probes_faces) {
-            const Eigen::Vector3d c = surface.centroid(f), q = (S * c.homogeneous()).head<3>();
-            const auto hit = surface.near_face(q);
-            if(hit.first <= tolerance && (normal_map * surface.normal(f)).normalized().dot(surface.normal(hit.second)) > 0.5)
-              a += surface.area(f);
-          }
+          for(std::size_t f : probes_faces)
+            a += maps_onto(surface, S, normal_map, f, tolerance) ? surface.area(f) : 0.;
           return a;
         };
         const double here = mapped(T);
@@ -233,8 +224,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
     s.matrix = T;
     s.votes = cluster.members.size();
     s.region_faces = region;
-    for(std::size_t f : region)
-      s.region_area += surface.area(f);
+    s.region_area = area_of(surface, region);
     s.area_rel = s.region_area / surface.total_area();
     // the smaller of the region and its image must be a region: a similarity
     // that shrinks a region onto a spot fits it trivially

@@ -228,6 +228,28 @@ private:
   double m_total_area = 0;
 };
 
+// Whether T maps the centroid of element f within `tolerance` of the surface
+// (`near_face()`), with its normal (mapped by `normal_map`, the inverse
+// transpose of T's linear part) agreeing with the surface's there.
+template <class Surface>
+bool maps_onto(const Surface& surface, const Eigen::Matrix4d& T, const Eigen::Matrix3d& normal_map, std::size_t f,
+               double tolerance)
+{
+  const Eigen::Vector3d c = surface.centroid(f), q = (T * c.homogeneous()).head<3>();
+  const auto hit = surface.near_face(q);
+  return hit.first <= tolerance && (normal_map * surface.normal(f)).normalized().dot(surface.normal(hit.second)) > 0.5;
+}
+
+// total area of the elements
+template <class Surface>
+double area_of(const Surface& surface, const std::vector<std::size_t>& elements)
+{
+  double a = 0;
+  for(std::size_t f : elements)
+    a += surface.area(f);
+  return a;
+}
+
 // Faces reachable from the seeds whose centroid T maps within `tolerance` of
 // the surface (`Surface_index::near_face()`), with the mapped normal agreeing
 // with the surface's there.
@@ -244,10 +266,7 @@ std::vector<std::size_t> grow_region(const Surface& surface, const Eigen::Matrix
   auto test = [&](std::size_t f) {
     if(state[f])
       return;
-    const Eigen::Vector3d c = surface.centroid(f), q = (T * c.homogeneous()).head<3>();
-    const auto hit = surface.near_face(q);
-    const Eigen::Vector3d n = (normal_map * surface.normal(f)).normalized();
-    const bool ok = hit.first <= tolerance && n.dot(surface.normal(hit.second)) > 0.5;
+    const bool ok = maps_onto(surface, T, normal_map, f, tolerance);
     state[f] = ok ? 1 : 2;
     if(ok) {
       region.push_back(f);
