@@ -158,63 +158,13 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
       T = refine(surface, T, region_points(surface, region), !rigid_only, 5);
       region = grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
-    // The sides of an extrusion or a gear do not hold a slide along the axis
-    // of a rotation (in the plane of a reflection), which refinement may then
-    // keep: the rotation (reflection) without it wins when its region is no
-    // smaller (the end faces hold it).
-    {
-      Symmetry probe;
-      probe.matrix = T;
-      classify(probe, samples.scale);
-      if(probe.kind == Symmetry_kind::screw || probe.kind == Symmetry_kind::glide_reflection) {
-        Eigen::Matrix4d simpler = T;
-        simpler.topRightCorner<3, 1>() -= probe.vector;
-        const std::vector<std::size_t> other = grow_region(surface, simpler, seeds, tolerance);
-        if(area_of(surface, other) >= area_of(surface, region)) {
-          T = simpler;
-          region = other;
-        }
-      }
-    }
-    // A slide that the region does not resist (its point-to-plane system is
-    // singular along it: the flanks of a gear slide along its axis) may have
-    // been left in by the votes: the slide, by up to 16 tolerances either
-    // way, that maps the most of the surface (probes) wins, if it gains 2%.
-    {
-      Alignment_system system;
-      Eigen::Matrix<double, 7, 1> motion;
-      if(weak_motion(surface, T, region_points(surface, region), !rigid_only, 1e-3, system, motion)) {
-        auto mapped = [&](const Eigen::Matrix4d& S) {
-          const Eigen::Matrix3d normal_map = Eigen::Matrix3d(S.topLeftCorner<3, 3>()).inverse().transpose();
-          double a = 0;
-          for(std::size_t f : probes_faces)
-            a += maps_onto(surface, S, normal_map, f, tolerance) ? surface.area(f) : 0.;
-          return a;
-        };
-        const double here = mapped(T);
-        double best = here;
-        Eigen::Matrix4d best_T = T;
-        for(int k = 1; k <= 16; ++k)
-          for(int sign = -1; sign <= 1; sign += 2) {
-            const Eigen::Matrix4d S = system.step(Eigen::Matrix<double, 7, 1>(sign * k * tolerance * motion)) * T;
-            const double a = mapped(S);
-            if(a > best) {
-              best = a;
-              best_T = S;
-            }
-          }
-        if(best > 1.02 * here) {
-          T = best_T;
-          region = grow_region(surface, T, seeds, tolerance);
-          T = refine(surface, T, region_points(surface, region), !rigid_only, 5);
-          region = grow_region(surface, T, seeds, tolerance);
-        }
-      }
-    }
+    // corrections of slides the votes and the refinement leave in (gears)
+    drop_axial_slide(surface, T, region, seeds, tolerance, samples.scale);
+    fix_weak_slide(surface, T, region, seeds, probes_faces, tolerance, !rigid_only);
     // refinement may pull a weak mode to the identity, which holds everywhere
     // and is no symmetry: it must move its region by a tenth of the scale
+    const std::vector<Eigen::Vector3d> points = region_points(surface, region);
     {
-      const std::vector<Eigen::Vector3d> points = region_points(surface, region);
       double moved = 0;
       for(const Eigen::Vector3d& p : points)
         moved += ((T * p.homogeneous()).head<3>() - p).norm();
@@ -231,7 +181,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
     const double w2 = std::pow(std::abs(T.topLeftCorner<3, 3>().determinant()), 2. / 3.);
     if(s.area_rel * (std::min)(1., w2) < minimum_area)
       return false;
-    const std::vector<double> errors = distances(surface, T, region_points(surface, region));
+    const std::vector<double> errors = distances(surface, T, points);
     double sum = 0;
     std::size_t close = 0;
     for(double e : errors) {

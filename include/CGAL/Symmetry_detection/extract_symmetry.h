@@ -407,6 +407,70 @@ bool weak_motion(const Surface& surface, const Eigen::Matrix4d& T, const std::ve
   return true;
 }
 
+// The sides of an extrusion or a gear do not hold a slide along the axis of
+// a rotation (in the plane of a reflection), which refinement may then keep:
+// a screw (glide reflection) T becomes the rotation (reflection) without it
+// when that grows a region at least as large from the seeds (the end faces
+// hold it). `length` is the input's scale (for the classification).
+template <class Surface>
+void drop_axial_slide(const Surface& surface, Eigen::Matrix4d& T, std::vector<std::size_t>& region,
+                      const std::vector<std::size_t>& seeds, double tolerance, double length)
+{
+  Symmetry probe;
+  probe.matrix = T;
+  classify(probe, length);
+  if(probe.kind != Symmetry_kind::screw && probe.kind != Symmetry_kind::glide_reflection)
+    return;
+  Eigen::Matrix4d simpler = T;
+  simpler.topRightCorner<3, 1>() -= probe.vector;
+  std::vector<std::size_t> other = grow_region(surface, simpler, seeds, tolerance);
+  if(area_of(surface, other) >= area_of(surface, region)) {
+    T = simpler;
+    region = std::move(other);
+  }
+}
+
+// A slide that the region does not resist (its point-to-plane system is
+// singular along it: the flanks of a gear slide along its axis) may have been
+// left in by the votes: the shift along it, by up to 16 tolerances either
+// way, that maps the most area of the `probes` wins if it gains 2%; T is then
+// refined and the region regrown.
+template <class Surface>
+void fix_weak_slide(const Surface& surface, Eigen::Matrix4d& T, std::vector<std::size_t>& region,
+                    const std::vector<std::size_t>& seeds, const std::vector<std::size_t>& probes, double tolerance,
+                    bool with_scale)
+{
+  Alignment_system system;
+  Eigen::Matrix<double, 7, 1> motion;
+  if(!weak_motion(surface, T, region_points(surface, region), with_scale, 1e-3, system, motion))
+    return;
+  auto mapped = [&](const Eigen::Matrix4d& S) {
+    const Eigen::Matrix3d normal_map = Eigen::Matrix3d(S.topLeftCorner<3, 3>()).inverse().transpose();
+    double a = 0;
+    for(std::size_t f : probes)
+      a += maps_onto(surface, S, normal_map, f, tolerance) ? surface.area(f) : 0.;
+    return a;
+  };
+  const double here = mapped(T);
+  double best = here;
+  Eigen::Matrix4d best_T = T;
+  for(int k = 1; k <= 16; ++k)
+    for(int sign = -1; sign <= 1; sign += 2) {
+      const Eigen::Matrix4d S = system.step(Eigen::Matrix<double, 7, 1>(sign * k * tolerance * motion)) * T;
+      const double a = mapped(S);
+      if(a > best) {
+        best = a;
+        best_T = S;
+      }
+    }
+  if(best > 1.02 * here) {
+    T = best_T;
+    region = grow_region(surface, T, seeds, tolerance);
+    T = refine(surface, T, region_points(surface, region), with_scale, 5);
+    region = grow_region(surface, T, seeds, tolerance);
+  }
+}
+
 // distances from T p to the surface, for the points p
 template <class Surface>
 std::vector<double> distances(const Surface& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points)
