@@ -13,3 +13,8 @@ sd_program(orbit_figure)
 add_executable(benchmark_pipeline benchmark_pipeline.cpp)
 sd_program(benchmark_pipeline)
 target_include_directories(benchmark_pipeline PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
+
+# recall and precision against vertex noise, on scenes with exact ground truth
+add_executable(benchmark_noise benchmark_noise.cpp)
+sd_program(benchmark_noise)
+target_include_directories(benchmark_noise PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)

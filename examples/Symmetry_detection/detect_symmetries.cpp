@@ -368,6 +368,9 @@ int main(int argc, char** argv)
                                             : std::to_string(points.size()) + " points";
     std::printf("%s: %s; %zu samples, %zu votes, %zu clusters, %.0f ms\n", path.c_str(), size.c_str(), stats.samples,
                 stats.transformations, stats.clusters, total_ms);
+    std::printf("noise level %.2e of the diagonal (jet fits on %zu points), tolerance %.2e\n",
+                stats.bbox_diagonal > 0 ? stats.noise_level / stats.bbox_diagonal : 0., stats.number_of_neighbors,
+                stats.bbox_diagonal > 0 ? stats.tolerance / stats.bbox_diagonal : 0.);
     std::printf("%3s  %-16s %6s %9s %8s  %s\n", "id", "type", "votes", "rms_rel", "area", "axis / plane / vector");
     for(std::size_t k = 0; k < symmetries.size(); ++k) {
       const SD::Symmetry& s = symmetries[k];
@@ -426,11 +429,12 @@ int main(int argc, char** argv)
       << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
       << (options.orbits ? "true" : "false") << ", \"umbilic_ratio\": " << num(SD::parameters::defaults::umbilic_ratio)
       << ", \"flatness_threshold\": " << num(SD::parameters::defaults::flatness_threshold)
-      << ", \"number_of_neighbors\": " << SD::parameters::defaults::number_of_neighbors
+      << ", \"number_of_neighbors\": " << stats.number_of_neighbors
       << ", \"curvature_tolerance\": " << num(SD::parameters::defaults::curvature_tolerance)
       << ", \"alignment_tolerance\": " << num(SD::parameters::defaults::alignment_tolerance)
       << ", \"minimum_area_ratio\": " << num(SD::parameters::defaults::minimum_area_ratio)
-      << ", \"input_scale\": " << num(stats.scale)
+      << ", \"input_scale\": " << num(stats.scale) << ", \"noise_level\": " << num(stats.noise_level)
+      << ", \"tolerance\": " << num(stats.tolerance)
       << ", \"reference_reflection\": " << matrix(stats.reference_reflection) << "},\n";
     j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"pairs\": " << stats.pairs
       << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters

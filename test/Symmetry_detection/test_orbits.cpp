@@ -166,6 +166,7 @@ TEST(DetectOrbits, RowOfSixAndFourByThreeGrid)
   EXPECT_FALSE(r.orbits.front().continuous);
   const Eigen::Vector3d found = r.orbits.front().step;
   EXPECT_LT(std::min((found - step).norm(), (found + step).norm()), 0.005 * step.norm());
+  EXPECT_EQ(r.orbits.front().order, 6u) << "order counts the instances";
   EXPECT_EQ(r.orbits.size(), 1u);
 
   const Eigen::Vector3d a(3, 0, 0.3), b(0.5, 3.2, 0);
@@ -175,6 +176,7 @@ TEST(DetectOrbits, RowOfSixAndFourByThreeGrid)
   const SD::Orbit& o = g.orbits.front();
   EXPECT_EQ(o.kind, SD::Orbit_kind::lattice);
   ASSERT_EQ(o.dimension, 2u);
+  EXPECT_EQ(o.order, 12u) << "order counts the instances";
   // the generators span the true lattice: each is an integer combination of
   // (a, b) and vice versa (unimodular change of basis)
   Eigen::Matrix<double, 3, 2> truth, found_basis;
@@ -244,6 +246,7 @@ TEST(DetectOrbits, HelixOfCopies)
   EXPECT_NEAR(o.angle, angle, degree);
   EXPECT_LT(axis_angle(o.axis_direction, axis), degree);
   EXPECT_NEAR(std::abs(o.step.dot(axis)), pitch, 0.005 * pitch);
+  EXPECT_EQ(o.order, 6u) << "order counts the instances";
 }
 
 TEST(DetectOrbits, RingAndRowSideBySideDoNotMix)

@@ -4,8 +4,7 @@
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 
-#include "scenes.h"
-#include "test_util.h"
+#include "ground_truth.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -26,36 +25,10 @@ typedef CGAL::Parallel_if_available_tag Par;
 
 namespace {
 
-std::vector<Eigen::Vector3d> points_of(const Mesh& m)
-{
-  std::vector<Eigen::Vector3d> out;
-  for(auto v : m.vertices())
-    out.emplace_back(m.point(v).x(), m.point(v).y(), m.point(v).z());
-  return out;
-}
-
-double diagonal(const Mesh& m)
-{
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for(const Eigen::Vector3d& p : points_of(m)) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).norm();
-}
-
-// Mean distance between A p and T p over the points p (T or T^-1: a symmetry
-// and its inverse are the same; for T^-1 the points are mapped first).
-double point_error(const Eigen::Matrix4d& A, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points)
-{
-  double direct = 0, inverse = 0;
-  const Eigen::Matrix4d A_inv = A.inverse();
-  for(const Eigen::Vector3d& p : points) {
-    direct += ((A - T) * p.homogeneous()).head<3>().norm();
-    inverse += ((A_inv - T) * p.homogeneous()).head<3>().norm();
-  }
-  return std::min(direct, inverse) / points.size();
-}
+using sd_test::diagonal;
+using sd_test::point_error;
+using sd_test::points_of;
+using sd_test::random_placements;
 
 struct Copies_scene
 {
@@ -72,17 +45,6 @@ struct Copies_scene
                            points_of(sd_test::transformed(shape, placements[a])));
   }
 };
-
-// n copies 4 apart, randomly turned, at random scales in [1 / max_scale, max_scale]
-std::vector<Eigen::Matrix4d> random_placements(unsigned seed, int n, double max_scale = 1.)
-{
-  sd_test::Random rnd(seed);
-  std::vector<Eigen::Matrix4d> out;
-  for(int k = 0; k < n; ++k)
-    out.push_back(sd_test::similarity(max_scale > 1. ? std::exp(rnd.uniform(-std::log(max_scale), std::log(max_scale))) : 1.,
-                                      rnd.rotation(), Eigen::Vector3d(4. * k, rnd.uniform(-2, 2), rnd.uniform(-2, 2))));
-  return out;
-}
 
 std::vector<SD::Symmetry> detect(const Mesh& m, unsigned seed = 0)
 {
@@ -364,4 +326,78 @@ TEST(DetectSymmetries, CallbackReportsProgressAndCancels)
   SD::detect_symmetries(m, std::back_inserter(cancelled),
                         SDP::number_of_samples(300).callback(std::function<bool(double)>([](double) { return false; })));
   EXPECT_TRUE(cancelled.empty());
+}
+
+// ---- noise ------------------------------------------------------------------
+
+namespace {
+
+// The scene with Gaussian vertex noise of `edges` mean edge lengths, as is
+// and under two random similarities (scales 1e-2 to 1e2): the recall of the
+// true symmetries within 1% of the diagonal must reach `recall` each time,
+// and the most-voted results must be true ones (precision over the top |truth|).
+void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double recall, unsigned seed)
+{
+  const sd_test::Scene noisy = clean.with_noise(edges, seed);
+  sd_test::Random rnd(seed);
+  for(int trial = 0; trial < 3; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                               rnd.in_ball(100.));
+    const sd_test::Scene scene = noisy.transformed_by(F);
+    std::vector<Eigen::Matrix4d> matrices;
+    for(const SD::Symmetry& s : detect(scene.mesh))
+      matrices.push_back(s.matrix);
+    const sd_test::Score score = sd_test::score(matrices, scene);
+    EXPECT_GE(score.recall(), recall) << edges << " edges of noise, trial " << trial << ": " << score.found << " of "
+                                      << score.truths;
+    EXPECT_GE(score.precision(), 0.7) << edges << " edges of noise, trial " << trial;
+  }
+}
+
+} // namespace
+
+TEST(DetectSymmetriesUnderNoise, ThreeRigidCopies)
+{
+  const sd_test::Scene scene = sd_test::copies_scene(sd_test::blob(41), random_placements(42, 3));
+  expect_recall_under_noise(scene, 0.25, 0.9, 101);
+  expect_recall_under_noise(scene, 0.5, 0.9, 102);
+  expect_recall_under_noise(scene, 1., 0.7, 103);
+}
+
+TEST(DetectSymmetriesUnderNoise, RingOfEight)
+{
+  const sd_test::Scene scene = sd_test::ring_scene(48, 8);
+  expect_recall_under_noise(scene, 0.25, 0.9, 104);
+  expect_recall_under_noise(scene, 0.5, 0.9, 105);
+  expect_recall_under_noise(scene, 1., 0.7, 106);
+}
+
+TEST(DetectSymmetriesUnderNoise, MirrorPair)
+{
+  const sd_test::Scene scene = sd_test::mirror_scene(46);
+  expect_recall_under_noise(scene, 0.25, 0.9, 107);
+  expect_recall_under_noise(scene, 0.5, 0.9, 108);
+  expect_recall_under_noise(scene, 1., 0.7, 109);
+}
+
+TEST(DetectSymmetriesUnderNoise, NoiseLevelIsMeasured)
+{
+  // the measured noise level follows the added noise, and a clean mesh's
+  // is its tessellation's (far below the 1% tolerance of the extraction)
+  const sd_test::Scene scene = sd_test::copies_scene(sd_test::blob(41), random_placements(42, 3));
+  const double edge = sd_test::mean_edge_length(scene.mesh);
+  const SD::Sample_set clean = SD::sample_surface<Par>(scene.mesh);
+  EXPECT_LT(clean.noise.level, 0.1 * 0.01 * clean.scale);
+  EXPECT_EQ(clean.noise.number_of_neighbors, SDP::defaults::number_of_neighbors);
+  double previous = clean.noise.level;
+  for(double edges : {0.25, 0.5, 1.}) {
+    const SD::Sample_set noisy = SD::sample_surface<Par>(sd_test::with_noise(scene.mesh, edges, 7));
+    // the support points lie on the noisy triangles: about 0.6 of the vertex noise
+    EXPECT_GT(noisy.noise.level, 0.4 * edges * edge) << edges;
+    EXPECT_LT(noisy.noise.level, 0.8 * edges * edge) << edges;
+    EXPECT_GT(noisy.noise.level, previous);
+    EXPECT_GT(noisy.noise.number_of_neighbors, SDP::defaults::number_of_neighbors) << edges;
+    previous = noisy.noise.level;
+  }
 }

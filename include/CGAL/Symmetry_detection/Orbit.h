@@ -59,9 +59,13 @@ struct Orbit
   std::vector<Eigen::Matrix4d> generators;
   /// log-vectors \f$ (\omega, u, s) \f$ of the generators, in the input's units
   std::vector<Eigen::Matrix<double, 7, 1> > generator_logs;
-  /// rotational orbits: the smallest \f$ n \f$ with \f$ G^n = I \f$; other discrete
-  /// orbits: the number of repeated elements spanned by the members (a row of 6
-  /// copies: 6; a 4 x 3 grid: 12); 0 for a continuous orbit
+  /// the instances of the repeated element on the input, as a person counts
+  /// them: rotational orbits, the smallest \f$ n \f$ with \f$ G^n = I \f$; other
+  /// discrete orbits, the extent of the pattern (a row or a helix of 6 copies:
+  /// 6, a 4 x 3 grid: 12), from the members' regions (\f$ G^m \f$ maps all but
+  /// \f$ m \f$ of \f$ n \f$ instances, so its area is \f$ (n - m) / n \f$ of the
+  /// pattern's), even when the longest steps got no votes; at least one more than
+  /// the largest multiple found. 0 for a continuous orbit
   std::size_t order = 0;
   bool continuous = false; ///< whether the members fill the orbit densely, with no lattice
   /// indices of the member symmetries (into the list given to `find_orbits()`)

@@ -52,6 +52,20 @@ struct Sample_set
   /// RMS distance of the surface to its centroid: the input's length scale,
   /// invariant under rigid motions and proportional to a uniform scaling.
   double scale = 0;
+  /// What the jet fits measured of the input's noise, and the neighbourhood
+  /// they used to withstand it (see `sample_surface()`).
+  struct Noise
+  {
+    /// RMS distance of the surface to smooth quadrics fitted on the smallest
+    /// neighbourhoods (input units): the noise level, or the tessellation's
+    /// deviation on a clean mesh
+    double level = 0;
+    /// median standard error that the noise gives the fitted curvatures (1 / input units)
+    double curvature_error = 0;
+    /// nearest support points in each jet fit
+    std::size_t number_of_neighbors = 0;
+  };
+  Noise noise; ///< the input's noise
   /// a denser area-uniform sampling of the surface (the support of the jet
   /// fits), kept to measure how well a transformation maps patches onto the surface
   std::vector<Eigen::Vector3d> support;

@@ -43,10 +43,16 @@ Each subspace is then fitted with a lattice:
 - a line of translations, screws or similarities: the fundamental step is
   the longest one of which every member is an integer multiple (within 12%
   of the step; at least two distinct multiples), refined by least squares;
-  three or more members with no lattice make a continuous orbit;
+  three or more members with no lattice make a continuous orbit; the order
+  (instances) is \f$ \alpha / \beta \f$ of the least-squares line
+  \f$ a = \alpha - \beta m \f$ through the members' multiples \f$ m \f$
+  and region areas \f$ a \f$ (\f$ G^m \f$ maps all but \f$ m \f$ of the
+  \f$ n \f$ instances), at least one more than the largest multiple;
 - a plane or space of translations: the shortest independent members span
   the lattice (Gauss-reduced, refined by least squares), and the members
-  that are integer combinations of them are kept (at least k + 1).
+  that are integer combinations of them are kept (at least k + 1); the
+  order is the product of the instances along each generator, found as for
+  a line from the members that step along that generator alone.
 
 The powers of a discrete generator then also claim the symmetries that are
 off the line only because the logarithm wraps at \f$ \pi \f$ (a helix of
@@ -71,7 +77,7 @@ OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detect
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  internal::Orbit_fitter fitter(symmetries, statistics.normalization);
+  internal::Orbit_fitter fitter(symmetries, statistics.normalization, statistics.tolerance);
   if(fitter.candidates().empty())
     return out;
   if(!(statistics.kernel_size > 0))

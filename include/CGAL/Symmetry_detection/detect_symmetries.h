@@ -35,6 +35,9 @@ struct Detection_statistics
   std::size_t clusters = 0;        ///< modes found by mean shift
   double kernel_size = 0;          ///< mean-shift \f$ \sigma \f$ (normalised units)
   double scale = 0;                ///< the input's invariant length scale
+  double noise_level = 0;          ///< the input's noise level (`Sample_set::Noise::level`, input units)
+  std::size_t number_of_neighbors = 0; ///< points in each jet fit (`Sample_set::Noise::number_of_neighbors`)
+  double tolerance = 0;            ///< distance to the surface within which a point counts as mapped (input units)
   double bbox_diagonal = 0;        ///< diagonal of the input's bounding box
   double timings_ms[4] = {0, 0, 0, 0}; ///< sampling, pairing, clustering, extraction
   /// the reference reflection of the mirrored copy (`Transformation_cloud::mirror`): the
@@ -47,6 +50,27 @@ struct Detection_statistics
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+
+// How far from the surface a mapped point may be and still count as mapped:
+// 1% of the input's scale and 3 noise levels, added in quadrature (a mapped
+// centroid and the noisy surface it lands on both carry noise: at low noise
+// their distance spreads over about 1.2 noise levels, and the extraction
+// wants 80% of a true region within half the tolerance).
+inline double extraction_tolerance(const Sample_set& samples)
+{
+  return std::hypot(0.01 * samples.scale, 3. * samples.noise.level);
+}
+
+// Whether the noise accounts for much of the tolerance (3 noise levels over
+// half of the 1% of the scale): true symmetries then share an error floor.
+inline bool noise_sets_tolerance(const Sample_set& samples)
+{
+  return 3. * samples.noise.level > 0.5 * 0.01 * samples.scale;
+}
+
+// Normals of a noisy mesh or scan are averaged over 10 noise levels (nothing
+// on a clean one, whose noise level is below its elements' size).
+inline double normal_smoothing_radius(const Sample_set& samples) { return 10. * samples.noise.level; }
 
 // The pipeline after sampling, for meshes and point sets alike: `sample`
 // returns the Sample_set, `make_surface()` the surface the extraction works
@@ -75,6 +99,8 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   stats.timings_ms[0] = ms(t0, t1);
   stats.samples = samples.samples.size();
   stats.scale = samples.scale;
+  stats.noise_level = samples.noise.level;
+  stats.number_of_neighbors = samples.noise.number_of_neighbors;
   if(!progress(0.2)) {
     if(statistics)
       *statistics = stats;
@@ -113,7 +139,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   }
 
   // ---- extraction ----------------------------------------------------------
-  const auto surface = make_surface();
+  const auto surface = make_surface(samples);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for(const Eigen::Vector3d& p : samples.support) {
     lo = lo.cwiseMin(p);
@@ -126,7 +152,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   for(std::size_t f = 0; f < surface.number_of_faces(); f += (std::max<std::size_t>)(1, surface.number_of_faces() / 4000))
     probes_faces.push_back(f);
   const Eigen::Matrix4d N = cloud.normalization, N_inv = N.inverse();
-  const double tolerance = 0.01 * samples.scale;
+  const double tolerance = stats.tolerance = extraction_tolerance(samples);
   // points to compare two transformations on (a strided subset of the support)
   std::vector<Eigen::Vector3d> probes;
   for(std::size_t k = 0; k < samples.support.size(); k += (std::max<std::size_t>)(1, samples.support.size() / 200))
@@ -219,9 +245,18 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
       return true;
     });
   }
+  // Under noise that sets the tolerance, a true symmetry's error is the
+  // noise floor, the lowest among the candidates, and an accidental one's is
+  // at least 1.5 times it (measured on copies under 0.5 to 2 mean edges of
+  // noise: 1.5 to 1.7 times)
+  double floor = std::numeric_limits<double>::infinity();
+  for(std::size_t c = 0; c < n_modes; ++c)
+    if(kept[c])
+      floor = (std::min)(floor, candidates[c].rms_error);
+  const bool noisy = noise_sets_tolerance(samples);
   std::vector<Symmetry> found;
   for(std::size_t c = 0; c < n_modes && !cancelled; ++c) {
-    if(!kept[c])
+    if(!kept[c] || (noisy && candidates[c].rms_error > 1.4 * floor))
       continue;
     // a duplicate adds its votes; the better extraction (larger region) stays
     bool duplicate = false;
@@ -259,8 +294,10 @@ and writes them, as `Symmetry` objects sorted by votes, to `out`.
 Chains `sample_surface()`, `pair_samples()` and `cluster_transformations()`,
 then extracts each of the most-voted modes: the symmetric region is grown
 over the faces from those of the mode's votes (faces whose centroid the
-transformation maps within 1% of the input's scale onto the surface, with
-agreeing normals), the transformation is refined on it (ICP, keeping a
+transformation maps within the tolerance onto the surface, with
+agreeing normals; the tolerance is 1% of the input's scale and 3 times its
+noise level, `Sample_set::Noise::level`, added in quadrature, and the normals
+of a noisy mesh are averaged over the connected faces within 10 noise levels), the transformation is refined on it (ICP, keeping a
 reflection a reflection) and the region regrown; a screw (glide reflection)
 whose rotation (reflection) alone holds on a region at least as large becomes
 that rotation (reflection), since refinement cannot fix a slide that only
@@ -269,7 +306,10 @@ measured there. Symmetries whose region (or its image, if smaller) covers
 less than `minimum_area_ratio` of the surface are dropped, and so are accidental partial symmetries: those
 whose RMS error exceeds 30% of the tolerance while less than 80% of their
 region maps within half of it (parts that merely cross each other within
-the tolerance spread their errors over it); and duplicates (the same transformation or its
+the tolerance spread their errors over it), and, when the noise accounts
+for much of the tolerance (3 noise levels above half of 1% of the scale), those whose RMS error exceeds 1.4 times the lowest of all
+candidates (a true symmetry's error is then the noise floor; accidental
+ones measured 1.5 to 1.7 times it); and duplicates (the same transformation or its
 inverse, found twice) merged: their votes add up, and the extraction with the
 larger region is kept. Every threshold is relative to the input's
 invariant scale, so moving, rotating or scaling the input gives the same
@@ -306,7 +346,10 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(mesh, np); },
-                                                     [&] { return internal::Surface_index(mesh, vpm); }, out, np, statistics);
+                                                     [&](const Sample_set& samples) {
+                                                       return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples));
+                                                     },
+                                                     out, np, statistics);
 }
 
 /*!
@@ -341,10 +384,11 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, const NamedParameters& np,
                                  Detection_statistics* statistics = nullptr)
 {
-  auto make_surface = [&] {
+  auto make_surface = [&](const Sample_set& samples) {
     std::vector<Eigen::Vector3d> positions, normals;
     internal::point_set_coordinates(points, np, positions, normals);
-    return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag());
+    return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag(),
+                                     internal::normal_smoothing_radius(samples));
   };
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(points, np); },
                                                      make_surface, out, np, statistics);

@@ -35,6 +35,36 @@ namespace Symmetry_detection {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+// The normals of a surface (Surface_index or Point_set_index) averaged,
+// weighted by area, over the elements reachable from each one within
+// `radius` of it, over the surface (not across a gap: the other side of a
+// thin part stays apart). A connected patch's vector area telescopes to its
+// boundary, so the noise of a mesh's inner vertices cancels out.
+template <class Surface>
+std::vector<Eigen::Vector3d> smoothed_normals(const Surface& surface, double radius)
+{
+  const std::size_t n = surface.number_of_faces();
+  std::vector<Eigen::Vector3d> smoothed(n);
+  std::vector<std::size_t> seen(n, n), queue;
+  for(std::size_t f = 0; f < n; ++f) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    queue.assign(1, f);
+    seen[f] = f;
+    for(std::size_t k = 0; k < queue.size(); ++k) {
+      const std::size_t g = queue[k];
+      sum += surface.area(g) * surface.normal(g);
+      surface.for_each_neighbor(g, [&](std::size_t h) {
+        if(seen[h] != f && (surface.centroid(h) - surface.centroid(f)).squaredNorm() <= radius * radius) {
+          seen[h] = f;
+          queue.push_back(h);
+        }
+      });
+    }
+    smoothed[f] = sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : surface.normal(f);
+  }
+  return smoothed;
+}
+
 // The input surface as the extraction needs it: a double-precision copy with
 // face adjacency, centroids, normals and areas, and an AABB tree. The
 // extraction sees a surface as elements (faces here, points in
@@ -52,8 +82,10 @@ public:
                                       CGAL::Search_traits_3<Kernel> > Centroid_traits;
   typedef CGAL::Orthogonal_k_neighbor_search<Centroid_traits> Centroid_search;
 
+  // `smoothing_radius`: the normal of a face is the area-weighted mean of
+  // those of the faces whose centroid is that close (noisy meshes; 0: its own)
   template <class PolygonMesh, class VertexPointMap>
-  Surface_index(const PolygonMesh& input, VertexPointMap vpm)
+  Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0)
   {
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor Input_vertex;
     std::map<Input_vertex, Mesh::Vertex_index> map;
@@ -91,6 +123,8 @@ public:
       entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
     m_centroid_tree.insert(entries.begin(), entries.end());
     m_centroid_tree.build();
+    if(smoothing_radius > 0)
+      m_normals = smoothed_normals(*this, smoothing_radius);
   }
 
   std::size_t number_of_faces() const { return m_centroids.size(); }
@@ -151,8 +185,10 @@ public:
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   static constexpr unsigned int k = 8;
 
+  // `smoothing_radius` as for Surface_index (noisy scans)
   template <class ConcurrencyTag>
-  Point_set_index(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, ConcurrencyTag)
+  Point_set_index(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, ConcurrencyTag,
+                  double smoothing_radius = 0)
     : m_points(std::move(points)), m_normals(std::move(normals)), m_areas(m_points.size(), 0.),
       m_neighbors(m_points.size() * k, m_points.size())
   {
@@ -181,6 +217,8 @@ public:
       });
     for(double a : m_areas)
       m_total_area += a;
+    if(smoothing_radius > 0)
+      m_normals = smoothed_normals(*this, smoothing_radius);
   }
 
   std::size_t number_of_faces() const { return m_points.size(); }

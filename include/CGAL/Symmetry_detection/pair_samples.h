@@ -112,7 +112,12 @@ the translation from the two points. A pair is kept
 when its curvatures agree (the cheap signature test of Mitra et al. 2006) and
 when the neighbouring patch of the source, mapped by the transformation,
 lies on the surface near the target (mean distance to the support sampling
-over a patch of about 9 support spacings, the paper's alignment error). Every kept transformation is mapped to the
+over a patch of about 9 support spacings, the paper's alignment error).
+Both tests widen with the noise that `sample_surface()` measured: the
+curvatures may also differ by \f$ \sqrt{2} \f$ times their noise's standard
+error, and the accepted patch distance is `alignment_tolerance` times
+\f$ \sqrt{h^2 + 4\nu^2} \f$ (\f$ h \f$ the support spacing, \f$ \nu \f$ the
+noise level), which is \f$ h \f$ on a clean input. Every kept transformation is mapped to the
 Lie algebra in normalised coordinates, so that its log-vector does not depend
 on the placement, orientation or scale of the input except through the adjoint.
 
@@ -184,7 +189,12 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   internal::Pairing_search::Tree tree(support.begin(), support.end());
   tree.build();
   const double normalised_area = samples.area / (scale * scale);
-  const double spacing = std::sqrt(normalised_area / static_cast<double>(support.size()));
+  // under noise, a well-aligned patch point is off the noisy surface by
+  // about the noise of both: the accepted distance grows with it
+  const double noise = samples.noise.level / scale;
+  const double spacing = std::sqrt(normalised_area / static_cast<double>(support.size()) + 4. * noise * noise);
+  // two estimates of a curvature may differ by their noise, whatever the curvature
+  const double curvature_noise = std::sqrt(2.) * samples.noise.curvature_error * scale;
   const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support.size()));
   std::vector<std::vector<Eigen::Vector3d> > patches(n);
   for(std::size_t i = 0; i < n; ++i) {
@@ -243,7 +253,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
         // curvatures agree at scale 1 votes as a rigid motion, the simpler model.
         const double kb = std::hypot(b.k_max, b.k_min) * scale;
         auto agree = [&](double w) {
-          const double tolerance = curvature_tolerance * (std::max)(ka, w * kb);
+          const double tolerance = curvature_tolerance * (std::max)(ka, w * kb) + curvature_noise * (std::max)(1., w);
           return std::abs(a.k_max * scale - w * b.k_max * scale) <= tolerance &&
                  std::abs(a.k_min * scale - w * b.k_min * scale) <= tolerance;
         };

@@ -75,7 +75,8 @@ constexpr std::size_t maximum_number_of_symmetries = 30; ///< `maximum_number_of
 
 /// ratio \f$ |k_{min}| / |k_{max}| \f$ above which a sample is umbilic (pruned). Default 0.75.
 CGAL_SYMMETRY_DETECTION_PARAMETER(umbilic_ratio)
-/// number of nearest surface points used to fit the local jet at a sample. Default 32.
+/// number of nearest surface points used to fit the local jet at a sample
+/// (the smallest neighbourhood: noisy inputs get more, see `sample_surface()`). Default 32.
 CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_neighbors)
 /// samples whose largest \f$ |k| \f$ times the input's scale is below this are flat (pruned). Default 0.05.
 CGAL_SYMMETRY_DETECTION_PARAMETER(flatness_threshold)

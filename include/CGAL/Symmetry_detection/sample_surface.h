@@ -79,6 +79,19 @@ principal directions are unreliable.
   nearest points of a denser area-uniform sampling of the surface (so that
   coarse CAD meshes with large triangles are handled like fine ones), with
   the point-count and condition-number checks that CGAL skips under `NDEBUG`.
+- *Noise* is measured first, on at most 256 of the drawn samples: the
+  residual of a fit is noise plus the surface's departure from a quadric,
+  which grows with the neighbourhood (noise does not), so fits on
+  `number_of_neighbors` and twice as many points separate the two: the
+  level (`Sample_set::Noise::level`) is the median residual, counting as 0
+  the samples whose residual grows by a quarter or more. Under noise the
+  curvatures of a small fit are meaningless (their standard error is about
+  \f$ 8\rho / (r^2 \sqrt{n}) \f$ for a residual \f$ \rho \f$ on \f$ n \f$
+  points of radius \f$ r \f$), so the neighbourhood doubles, up to 1024
+  points, while that error exceeds 5% of the curvature (median) and the
+  residual stays the noise's (a residual that grows by half over a doubling
+  is a feature, which a larger fit would blur). On a clean mesh nothing
+  changes; the neighbourhood used is `Sample_set::Noise::number_of_neighbors`.
 - *Pruning* removes umbilic samples (\f$ |k_{min}| > \rho |k_{max}| \f$,
   Mitra et al. 2006), flat ones (\f$ \max |k| \cdot \mathrm{scale} < \phi \f$)
   and those whose fit is degenerate. Both tests are invariant under
@@ -95,7 +108,7 @@ the result does not depend on it.
 \cgalParam{`number_of_samples`, number of samples drawn before pruning, `std::size_t`, 2000}
 \cgalParam{`random_seed`, seed of every random choice, `unsigned int`, 0}
 \cgalParam{`vertex_point_map`, the positions of the vertices, a readable property map, `get(CGAL::vertex_point\, mesh)`}
-\cgalParam{`parameters::number_of_neighbors`, points in each jet fit, `std::size_t`, 32}
+\cgalParam{`parameters::number_of_neighbors`, points in each jet fit (the smallest\, more under noise), `std::size_t`, 32}
 \cgalParam{`degree_fitting`, degree of the fitted jet, `std::size_t`, 2}
 \cgalParam{`degree_monge`, degree of the Monge form, `std::size_t`, 2}
 \cgalParam{`parameters::umbilic_ratio`, \f$ \rho \f$, `double`, 0.75}

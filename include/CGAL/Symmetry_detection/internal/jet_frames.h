@@ -67,46 +67,179 @@ struct Sampling_parameters
   std::size_t support_size() const { return (std::max<std::size_t>)(30000, 8 * n_samples); }
 };
 
-// Fits a jet at each drawn sample on its nearest support points, orients it
-// like `orientation[i]` (the input's normal there), and keeps the samples
-// that are neither flat, umbilic nor degenerate in `result` (whose scale
-// must be set), in drawing order.
+// The jet fit at one sample on its `n` nearest support points: the frame
+// and curvatures (oriented like `orientation`, the input's normal there), the
+// RMS residual of the neighbours to the fitted quadric and the squared radius
+// of the neighbourhood, or `ok == false` when the fit is degenerate.
+struct Jet_fit
+{
+  Sample sample;
+  double residual = 0, radius2 = 0;
+  std::size_t n = 0;
+  bool ok = false;
+
+  // the standard error of a curvature fitted on n points uniform in a disk
+  // of radius r with noise `residual` along the normal: 8 residual / (r^2 sqrt(n))
+  double curvature_error() const { return 8. * residual / (radius2 * std::sqrt(double(n))); }
+};
+
+inline Jet_fit fit_jet(const Sample& drawn, const Eigen::Vector3d& orientation, const Jet_tree& tree, std::size_t n,
+                       const Sampling_parameters& p)
+{
+  typedef CGAL::Monge_via_jet_fitting<Jet_kernel> Monge_fitting;
+  Jet_fit fit;
+  fit.sample = drawn;
+  Sample& s = fit.sample;
+  const Jet_point query = to_jet_point(s.point);
+  std::vector<Jet_point> points;
+  points.reserve(n + 1);
+  points.push_back(query); // the fitting origin must come first
+  Jet_search search(tree, query, static_cast<unsigned int>(n));
+  for(const auto& neighbor : search)
+    if(neighbor.second > 0) {
+      points.push_back(neighbor.first);
+      fit.radius2 = (std::max)(fit.radius2, neighbor.second);
+    }
+  fit.n = points.size();
+  if(points.size() < p.min_points() + 1 || !(orientation.squaredNorm() > 0))
+    return fit;
+  Monge_fitting fitting;
+  typename Monge_fitting::Monge_form form = fitting(points.begin(), points.end(), p.degree_fitting, p.degree_monge);
+  const double condition = fitting.condition_number();
+  if(!std::isfinite(condition) || condition > 1e12)
+    return fit;
+  form.comply_wrt_given_normal(Jet_kernel::Vector_3(orientation.x(), orientation.y(), orientation.z()));
+  auto to_eigen = [](const Jet_kernel::Vector_3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
+  s.normal = to_eigen(form.normal_direction());
+  s.d_max = to_eigen(form.maximal_principal_direction());
+  s.d_min = to_eigen(form.minimal_principal_direction());
+  s.k_max = form.principal_curvatures(0);
+  s.k_min = form.principal_curvatures(1);
+  if(!(std::isfinite(s.k_max) && std::isfinite(s.k_min) && s.normal.allFinite() && s.d_max.allFinite()))
+    return fit;
+  // residual to z = (k_max x^2 + k_min y^2) / 2 in the Monge frame, with the
+  // least-squares correction for the coefficients the fit absorbed
+  const Jet_point& o = form.origin();
+  const Eigen::Vector3d origin(o.x(), o.y(), o.z());
+  double sum = 0;
+  for(const Jet_point& q : points) {
+    const Eigen::Vector3d v = Eigen::Vector3d(q.x(), q.y(), q.z()) - origin;
+    const double x = v.dot(s.d_max), y = v.dot(s.d_min);
+    sum += std::pow(v.dot(s.normal) - 0.5 * (s.k_max * x * x + s.k_min * y * y), 2);
+  }
+  const double dof = (std::max)(1., double(points.size()) - double(p.min_points()));
+  fit.residual = std::sqrt(sum / dof);
+  fit.ok = true;
+  return fit;
+}
+
+// The noise of the surface and the neighbourhood that withstands it.
+//
+// The residual of a jet fit is noise plus the shape's departure from a
+// quadric, which grows with the neighbourhood (as r^3 on a smooth part, as r
+// across a crease), whereas noise does not: a sample whose residual grows by
+// less than a quarter from n to 2n points is noise-dominated and its residual
+// on n points is its noise, another one's noise is taken as 0 (its residual
+// is the shape's). The level is the median over (at most 256 evenly strided)
+// drawn samples, so a clean surface with creases has none.
+//
+// Noise makes the curvatures of a small fit meaningless, so the
+// neighbourhood doubles (from `number_of_neighbors`, to at most 1024 points
+// and 1/32 of the support) while the median curvature error of a fit,
+// relative to its curvature, exceeds 5%, and the median residual stays that
+// of noise: one that grows by half over a doubling is the shape departing
+// from a quadric (a tooth, a crease), which a larger fit would blur.
+// Both are functions of the surface, not of its placement or scale.
+inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
+                                       const Jet_tree& tree, std::size_t support_size, const Sampling_parameters& p,
+                                       double scale)
+{
+  std::vector<std::size_t> subset;
+  for(std::size_t i = 0; i < drawn.size(); i += (std::max<std::size_t>)(1, drawn.size() / 256))
+    subset.push_back(i);
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  struct Level
+  {
+    std::size_t n;
+    std::vector<double> residuals; // per subset sample, NaN where the fit failed
+    double residual, curvature_error, relative;
+    bool ok;
+  };
+  auto measure = [&](std::size_t n) {
+    Level level{n, std::vector<double>(subset.size(), std::nan("")), 0., 0., 0., false};
+    std::vector<double> relative, residual, error;
+    for(std::size_t k = 0; k < subset.size(); ++k) {
+      const Jet_fit fit = fit_jet(drawn[subset[k]], orientation[subset[k]], tree, n, p);
+      if(!fit.ok)
+        continue;
+      residual.push_back(level.residuals[k] = fit.residual);
+      const double curvature = std::hypot(fit.sample.k_max, fit.sample.k_min);
+      if(curvature * scale >= p.flatness) {
+        relative.push_back(fit.curvature_error() / curvature);
+        error.push_back(fit.curvature_error());
+      }
+    }
+    if(residual.empty())
+      return level;
+    level.residual = median(residual);
+    level.ok = !relative.empty();
+    if(level.ok) {
+      level.curvature_error = median(error);
+      level.relative = median(relative);
+    }
+    return level;
+  };
+  const std::size_t largest = (std::min<std::size_t>)(1024, support_size / 32);
+  Level level = measure(p.n_neighbors);
+  Level next = measure(2 * p.n_neighbors);
+  Sample_set::Noise noise;
+  std::vector<double> sample_noise;
+  for(std::size_t k = 0; k < subset.size(); ++k)
+    if(!std::isnan(level.residuals[k]) && !std::isnan(next.residuals[k]))
+      sample_noise.push_back(next.residuals[k] <= 1.25 * level.residuals[k] ? level.residuals[k] : 0.);
+  noise.level = sample_noise.empty() ? 0. : median(sample_noise);
+  // the part of a fit's curvature error that is noise (the rest is the
+  // shape's, the same on symmetric parts)
+  auto curvature_noise = [&](const Level& l) {
+    return l.residual > 0 ? l.curvature_error * (std::min)(1., noise.level / l.residual) : 0.;
+  };
+  noise.number_of_neighbors = p.n_neighbors;
+  noise.curvature_error = curvature_noise(level);
+  while(level.ok && level.relative > 0.05 && next.n <= largest) {
+    if(!next.ok || next.residual > 1.5 * level.residual)
+      break;
+    level = std::move(next);
+    noise.number_of_neighbors = level.n;
+    noise.curvature_error = curvature_noise(level);
+    if(2 * level.n <= largest)
+      next = measure(2 * level.n);
+    else
+      break;
+  }
+  return noise;
+}
+
+// Fits a jet at each drawn sample on its nearest support points (as many as
+// `measure_noise()` found), orients it like `orientation[i]` (the input's
+// normal there), and keeps the samples that are neither flat, umbilic nor
+// degenerate in `result` (whose scale must be set), in drawing order.
 template <class ConcurrencyTag>
 void fit_frames(std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation, const Jet_tree& tree,
                 const Sampling_parameters& p, Sample_set& result)
 {
   enum Status { KEPT, UMBILIC, FLAT, DEGENERATE };
+  result.noise = measure_noise(drawn, orientation, tree, result.support.size(), p, result.scale);
   std::vector<int> status(drawn.size(), DEGENERATE);
   std::vector<std::size_t> indices(drawn.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
-  typedef CGAL::Monge_via_jet_fitting<Jet_kernel> Monge_fitting;
   CGAL::for_each<ConcurrencyTag>(indices, [&](std::size_t i) {
-    Sample& s = drawn[i];
-    const Jet_point query = to_jet_point(s.point);
-    std::vector<Jet_point> points;
-    points.reserve(p.n_neighbors + 1);
-    points.push_back(query); // the fitting origin must come first
-    Jet_search search(tree, query, static_cast<unsigned int>(p.n_neighbors));
-    for(const auto& neighbor : search)
-      if(neighbor.second > 0)
-        points.push_back(neighbor.first);
-    if(points.size() < p.min_points() + 1 || !(orientation[i].squaredNorm() > 0))
+    const Jet_fit fit = fit_jet(drawn[i], orientation[i], tree, result.noise.number_of_neighbors, p);
+    if(!fit.ok)
       return true;
-    Monge_fitting fitting;
-    typename Monge_fitting::Monge_form form = fitting(points.begin(), points.end(), p.degree_fitting, p.degree_monge);
-    const double condition = fitting.condition_number();
-    if(!std::isfinite(condition) || condition > 1e12)
-      return true;
-    const Eigen::Vector3d& fn = orientation[i];
-    form.comply_wrt_given_normal(Jet_kernel::Vector_3(fn.x(), fn.y(), fn.z()));
-    auto to_eigen = [](const Jet_kernel::Vector_3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); };
-    s.normal = to_eigen(form.normal_direction());
-    s.d_max = to_eigen(form.maximal_principal_direction());
-    s.d_min = to_eigen(form.minimal_principal_direction());
-    s.k_max = form.principal_curvatures(0);
-    s.k_min = form.principal_curvatures(1);
-    if(!(std::isfinite(s.k_max) && std::isfinite(s.k_min) && s.normal.allFinite() && s.d_max.allFinite()))
-      return true;
+    const Sample& s = drawn[i] = fit.sample;
     const double big = (std::max)(std::abs(s.k_max), std::abs(s.k_min));
     const double small = (std::min)(std::abs(s.k_max), std::abs(s.k_min));
     if(big * result.scale < p.flatness)

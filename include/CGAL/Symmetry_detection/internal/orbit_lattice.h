@@ -32,18 +32,20 @@ inline Symmetry_kind orbit_group(Symmetry_kind k) { return k == Symmetry_kind::s
 class Orbit_fitter
 {
 public:
-  // the orientation-preserving symmetries are the candidates, in the normalised frame N
-  Orbit_fitter(const std::vector<Symmetry>& symmetries, const Eigen::Matrix4d& normalization)
+  // the orientation-preserving symmetries are the candidates, in the normalised
+  // frame N; `band` is the extraction's tolerance (input units; 0 for 1% of the scale)
+  Orbit_fitter(const std::vector<Symmetry>& symmetries, const Eigen::Matrix4d& normalization, double band = 0)
     : m_symmetries(symmetries), m_N(normalization), m_N_inv(normalization.inverse())
   {
     // Accidental partial symmetries are no orbit members: they have few votes
     // (under a fifth of the strongest symmetry's) or an error spread over the
-    // extraction's tolerance band (1% of the scale; uniform errors give an RMS
-    // near half of it, true symmetries much less)
+    // extraction's tolerance band (1% of the scale, more under noise; uniform
+    // errors give an RMS near half of it, true symmetries much less)
     std::size_t strongest = 0;
     for(const Symmetry& s : symmetries)
       strongest = (std::max)(strongest, s.votes);
-    const double band = 0.01 / normalization(0, 0);
+    if(!(band > 0))
+      band = 0.01 / normalization(0, 0);
     for(std::size_t i = 0; i < symmetries.size(); ++i) {
       if(symmetries[i].matrix.topLeftCorner<3, 3>().determinant() <= 0 || 5 * symmetries[i].votes < strongest ||
          symmetries[i].rms_error > 0.35 * band)
@@ -287,14 +289,47 @@ private:
         largest = (std::max)(largest, multiple[k]);
       }
     }
+    std::size_t order = 0;
     if(discrete) {
       extend(g, largest + 2, metric, threshold, orbit);
-      for(const std::vector<int>& k : orbit.coefficients)
-        largest = (std::max)(largest, std::abs(k[0]));
+      std::vector<std::pair<int, double> > areas;
+      for(std::size_t k = 0; k < orbit.members.size(); ++k)
+        areas.emplace_back(std::abs(orbit.coefficients[k][0]), m_symmetries[m_candidates[orbit.members[k]]].area_rel);
+      order = instances(areas, kind == Symmetry_kind::similarity);
     }
-    orbit.order = discrete ? static_cast<std::size_t>(largest + 1) : 0;
+    orbit.order = order;
     set_generators(std::vector<Vector7>(1, g), orbit);
     return true;
+  }
+
+  // The instances of a discrete 1-D pattern, as a person counts them, from
+  // the (multiple m, area over the total) of its members: G^m maps all but m
+  // of the n instances onto the others, so the areas lie on a = A (n - m) / n,
+  // and the least-squares line a = alpha - beta m gives n = alpha / beta
+  // (a row of 6 whose 5-step got no votes still has 6). At least one more
+  // than the largest multiple; that alone for one multiple, or for a
+  // scaling orbit (whose instances differ in area).
+  static std::size_t instances(const std::vector<std::pair<int, double> >& areas, bool scaling)
+  {
+    int largest = 0;
+    std::set<int> distinct;
+    double sm = 0, sa = 0, smm = 0, sma = 0;
+    for(const auto& x : areas) {
+      largest = (std::max)(largest, x.first);
+      distinct.insert(x.first);
+      sm += x.first;
+      sa += x.second;
+      smm += double(x.first) * x.first;
+      sma += x.first * x.second;
+    }
+    const std::size_t at_least = static_cast<std::size_t>(largest + 1);
+    if(scaling || distinct.size() < 2)
+      return at_least;
+    const double n = static_cast<double>(areas.size());
+    const double beta = -(n * sma - sm * sa) / (n * smm - sm * sm), alpha = (sa + beta * sm) / n;
+    if(!(beta > 0) || !(alpha > 0) || !(alpha / beta < 1e4))
+      return at_least;
+    return (std::max)(at_least, static_cast<std::size_t>(std::lround(alpha / beta)));
   }
 
   // a 2- or 3-dimensional lattice of translations
@@ -377,12 +412,19 @@ private:
     orbit.continuous = false;
     orbit.members = kept;
     orbit.coefficients.clear();
+    // along each generator, the instances of the members that step along it
+    // alone; the rows of a lattice of n_1 x n_2 instances map n_2 (n_1 - m)
+    // of them, so the areas give n_1 as they do for a row
     std::size_t order = 1;
     for(int j = 0; j < k; ++j) {
+      std::vector<std::pair<int, double> > areas;
+      for(std::size_t i = 0; i < kept.size(); ++i)
+        if(coords[i].cwiseAbs().sum() == std::abs(coords[i][j]))
+          areas.emplace_back(std::abs(coords[i][j]), m_symmetries[m_candidates[kept[i]]].area_rel);
       int largest = 0;
       for(const Eigen::VectorXi& n : coords)
         largest = (std::max)(largest, std::abs(n[j]));
-      order *= static_cast<std::size_t>(largest + 1);
+      order *= (std::max)(static_cast<std::size_t>(largest + 1), instances(areas, false));
     }
     for(const Eigen::VectorXi& n : coords)
       orbit.coefficients.emplace_back(n.data(), n.data() + k);
