@@ -1,5 +1,5 @@
 # The command-line program on its built-in scene writes a JSON file with every
-# field of ../shared/spec/result-format.md, and finds the scene's three symmetries first.
+# field of doc/Symmetry_detection/result-format.md, and finds the scene's three symmetries first.
 execute_process(COMMAND "${PROGRAM}" --json "${WORK}/default.json" --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "default run failed (${rc})")

@@ -1,7 +1,7 @@
 // detect_symmetries: the package's command-line program. Reads a mesh or a
 // point set with normals (.xyz/.pwn/.ply, normals estimated if absent), runs
 // CGAL::Symmetry_detection::detect_symmetries() and writes what it found as
-// JSON (../shared/spec/result-format.md) and as a table on standard output.
+// JSON (doc/Symmetry_detection/result-format.md) and as a table on standard output.
 //
 //   detect_symmetries [INPUT] [--json OUT.json] [--seed N] [--samples N]
 //                     [--threads N] [--no-reflections] [--no-orbits] [--rigid] [--quiet]
