@@ -401,3 +401,35 @@ TEST(DetectSymmetriesUnderNoise, NoiseLevelIsMeasured)
     previous = noisy.noise.level;
   }
 }
+
+TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
+{
+  // a noisy scan: the vertices of the copies with 0.5 mean edge of noise and
+  // the normals of the noisy mesh, as is and under a random similarity
+  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+  const sd_test::Scene noisy =
+      sd_test::copies_scene(sd_test::blob(41), random_placements(42, 3)).with_noise(0.5, 110);
+  sd_test::Random rnd(111);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                               rnd.in_ball(100.));
+    const sd_test::Scene scene = noisy.transformed_by(F);
+    Mesh m = scene.mesh;
+    auto normals = m.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
+    CGAL::Polygon_mesh_processing::compute_vertex_normals(m, normals);
+    std::vector<Point_with_normal> points;
+    for(auto v : m.vertices())
+      points.emplace_back(m.point(v), normals[v]);
+    std::vector<SD::Symmetry> found;
+    SD::detect_symmetries<Par>(points, std::back_inserter(found),
+                               SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                                   .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+    std::vector<Eigen::Matrix4d> matrices;
+    for(const SD::Symmetry& s : found)
+      matrices.push_back(s.matrix);
+    const sd_test::Score score = sd_test::score(matrices, scene);
+    EXPECT_GE(score.recall(), 0.9) << "trial " << trial;
+    EXPECT_GE(score.precision(), 0.7) << "trial " << trial;
+  }
+}
