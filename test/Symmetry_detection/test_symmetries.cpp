@@ -46,6 +46,35 @@ struct Copies_scene
   }
 };
 
+// a scan of m: its vertices with the normals of the mesh there
+typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+std::vector<Point_with_normal> scan_of(Mesh m)
+{
+  auto normals = m.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(m, normals);
+  std::vector<Point_with_normal> points;
+  for(auto v : m.vertices())
+    points.emplace_back(m.point(v), normals[v]);
+  return points;
+}
+
+std::vector<SD::Symmetry> detect_points(const std::vector<Point_with_normal>& points)
+{
+  std::vector<SD::Symmetry> found;
+  SD::detect_symmetries<Par>(points, std::back_inserter(found),
+                             SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                                 .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+  return found;
+}
+
+std::vector<Eigen::Matrix4d> matrices_of(const std::vector<SD::Symmetry>& found)
+{
+  std::vector<Eigen::Matrix4d> matrices;
+  for(const SD::Symmetry& s : found)
+    matrices.push_back(s.matrix);
+  return matrices;
+}
+
 std::vector<SD::Symmetry> detect(const Mesh& m, unsigned seed = 0)
 {
   std::vector<SD::Symmetry> out;
@@ -120,23 +149,14 @@ TEST(DetectSymmetries, PointSetOfThreeCopiesUnderRandomSimilarities)
 {
   // the vertices of the three-copies scene with their normals: the same
   // three symmetries, regions of points
-  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
   const Copies_scene scene(41, random_placements(42, 3));
   sd_test::Random rnd(55);
   for(int trial = 0; trial < 3; ++trial) {
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
                                          : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
                                                                rnd.in_ball(100. * 12.));
-    Mesh m = sd_test::transformed(scene.mesh, F);
-    auto normals = m.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
-    CGAL::Polygon_mesh_processing::compute_vertex_normals(m, normals);
-    std::vector<Point_with_normal> points;
-    for(auto v : m.vertices())
-      points.emplace_back(m.point(v), normals[v]);
-    std::vector<SD::Symmetry> found;
-    SD::detect_symmetries<Par>(points, std::back_inserter(found),
-                               SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                                   .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+    const std::vector<Point_with_normal> points = scan_of(sd_test::transformed(scene.mesh, F));
+    const std::vector<SD::Symmetry> found = detect_points(points);
     expect_top_results_are(found, scene, F, 0.005);
     for(std::size_t k = 0; k < 3 && k < found.size(); ++k) {
       EXPECT_NEAR(found[k].area_rel, 1. / 3., 0.03);
@@ -345,10 +365,7 @@ void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double
                                          : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
                                                                rnd.in_ball(100.));
     const sd_test::Scene scene = noisy.transformed_by(F);
-    std::vector<Eigen::Matrix4d> matrices;
-    for(const SD::Symmetry& s : detect(scene.mesh))
-      matrices.push_back(s.matrix);
-    const sd_test::Score score = sd_test::score(matrices, scene);
+    const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh)), scene);
     EXPECT_GE(score.recall(), recall) << edges << " edges of noise, trial " << trial << ": " << score.found << " of "
                                       << score.truths;
     EXPECT_GE(score.precision(), 0.7) << edges << " edges of noise, trial " << trial;
@@ -406,7 +423,6 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
 {
   // a noisy scan: the vertices of the copies with 0.5 mean edge of noise and
   // the normals of the noisy mesh, as is and under a random similarity
-  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
   const sd_test::Scene noisy =
       sd_test::copies_scene(sd_test::blob(41), random_placements(42, 3)).with_noise(0.5, 110);
   sd_test::Random rnd(111);
@@ -415,20 +431,8 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
                                          : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
                                                                rnd.in_ball(100.));
     const sd_test::Scene scene = noisy.transformed_by(F);
-    Mesh m = scene.mesh;
-    auto normals = m.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
-    CGAL::Polygon_mesh_processing::compute_vertex_normals(m, normals);
-    std::vector<Point_with_normal> points;
-    for(auto v : m.vertices())
-      points.emplace_back(m.point(v), normals[v]);
-    std::vector<SD::Symmetry> found;
-    SD::detect_symmetries<Par>(points, std::back_inserter(found),
-                               SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                                   .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
-    std::vector<Eigen::Matrix4d> matrices;
-    for(const SD::Symmetry& s : found)
-      matrices.push_back(s.matrix);
-    const sd_test::Score score = sd_test::score(matrices, scene);
+    const std::vector<SD::Symmetry> found = detect_points(scan_of(scene.mesh));
+    const sd_test::Score score = sd_test::score(matrices_of(found), scene);
     EXPECT_GE(score.recall(), 0.9) << "trial " << trial;
     EXPECT_GE(score.precision(), 0.7) << "trial " << trial;
   }
