@@ -23,5 +23,7 @@
 #include <CGAL/Symmetry_detection/Orbit.h>
 #include <CGAL/Symmetry_detection/Orbit_ransac.h>
 #include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/Symmetry_group.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

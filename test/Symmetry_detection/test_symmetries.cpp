@@ -3,7 +3,9 @@
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
+#include "brute_force_group.h"
 #include "ground_truth.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -11,10 +13,12 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/property_map.h>
 
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -300,6 +304,13 @@ TEST(DetectSymmetries, RealGearFromCgalDataSet)
       order10 |= orbit.kind == SD::Orbit_kind::rotational && !orbit.continuous && orbit.order == 10 &&
                  std::abs(orbit.axis_direction.dot(a)) > std::cos(M_PI / 180);
     EXPECT_TRUE(order10) << "rotational orbit of order 10, trial " << trial;
+    // the group closes what the votes found: 10 rotations, 10 two-fold axes,
+    // 11 mirror planes, the inversion and the rotoreflections
+    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+    EXPECT_EQ(group.name, "D10h") << "trial " << trial;
+    EXPECT_EQ(group.order, 40u) << "trial " << trial;
+    for(const SD::Symmetry_group::Element& e : group.elements)
+      EXPECT_GT(fraction_mapped(moved, e.matrix), 0.95) << SD::to_string(found[e.symmetry].kind) << ", trial " << trial;
   }
 }
 
@@ -436,4 +447,251 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
     EXPECT_GE(score.recall(), 0.9) << "trial " << trial;
     EXPECT_GE(score.precision(), 0.7) << "trial " << trial;
   }
+}
+
+// ---- point groups of CGAL's meshes ---------------------------------------
+
+namespace {
+
+// What a Schoenflies group holds, from the textbook (not from the package):
+// mirror planes, rotation axes by order, inversion.
+struct Group_elements
+{
+  std::size_t planes;
+  std::map<int, std::size_t> axes; // order -> number of axes of that (largest) order
+  bool inversion;
+};
+
+const Group_elements& textbook(const std::string& name)
+{
+  static const std::map<std::string, Group_elements> table{
+      {"C1", {0, {}, false}},
+      {"Cs", {1, {}, false}},
+      {"C2", {0, {{2, 1}}, false}},
+      {"C2v", {2, {{2, 1}}, false}},
+      {"C4v", {4, {{4, 1}}, false}},
+      {"D2", {0, {{2, 3}}, false}},
+      {"D3", {0, {{3, 1}, {2, 3}}, false}},
+      {"D4", {0, {{4, 1}, {2, 4}}, false}},
+      {"D2h", {3, {{2, 3}}, true}},
+      {"D4h", {5, {{4, 1}, {2, 4}}, true}},
+      {"D5h", {6, {{5, 1}, {2, 5}}, false}},
+      {"D10h", {11, {{10, 1}, {2, 10}}, true}},
+      {"Oh", {9, {{4, 3}, {3, 4}, {2, 6}}, true}},
+      {"Ih", {15, {{5, 6}, {3, 10}, {2, 15}}, true}}};
+  return table.at(name);
+}
+
+struct Cgal_mesh_case
+{
+  const char* file;
+  const char* group;       // the Schoenflies name, checked against the brute force
+  double tolerance = 2e-3; // of the brute force, over the diagonal (coarse tessellations need more)
+};
+
+std::ostream& operator<<(std::ostream& out, const Cgal_mesh_case& c) { return out << c.file; }
+
+class PointGroupOfCgalMesh : public ::testing::TestWithParam<Cgal_mesh_case>
+{};
+
+Mesh read_cgal_mesh(const std::string& file)
+{
+  const std::string path = std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/" + file;
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(path, m) || m.is_empty())
+    ADD_FAILURE() << "missing " << path << ": install libcgal-demo and re-run cmake";
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  return m;
+}
+
+// Whether an element of the group is the reflection through the plane of
+// normal n, or the rotation by 2 pi / order about d (read from the
+// element's matrix, not from the package's classification).
+bool has_plane(const SD::Symmetry_group& group, const Eigen::Vector3d& n)
+{
+  const Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity() - 2 * n * n.transpose();
+  for(const SD::Symmetry_group::Element& e : group.elements)
+    if((e.matrix.topLeftCorner<3, 3>() - mirror).norm() < 0.05)
+      return true;
+  return false;
+}
+
+bool has_rotation(const SD::Symmetry_group& group, const Eigen::Vector3d& d, int order)
+{
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(2 * M_PI / order, d).toRotationMatrix();
+  for(const SD::Symmetry_group::Element& e : group.elements)
+    for(const Eigen::Matrix3d& Q : {R, Eigen::Matrix3d(R.transpose())})
+      if((e.matrix.topLeftCorner<3, 3>() - Q).norm() < 0.05)
+        return true;
+  return false;
+}
+
+} // namespace
+
+TEST_P(PointGroupOfCgalMesh, BruteForceGroupIsFoundAsIsAndUnderASimilarity)
+{
+  const Cgal_mesh_case c = GetParam();
+  const Mesh mesh = read_cgal_mesh(c.file);
+  ASSERT_FALSE(mesh.is_empty());
+  // the ground truth: the brute force finds what the textbook says the group holds
+  const sd_test::Brute_force_group truth = sd_test::Brute_force_group_finder(mesh, c.tolerance).find();
+  const Group_elements& expected = textbook(c.group);
+  ASSERT_EQ(truth.planes.size(), expected.planes);
+  ASSERT_EQ(truth.inversion, expected.inversion);
+  std::map<int, std::size_t> axes;
+  for(const auto& a : truth.axes)
+    ++axes[a.second];
+  ASSERT_EQ(axes, expected.axes);
+
+  sd_test::Random rnd(61);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+    const Eigen::Matrix3d R = F.topLeftCorner<3, 3>() / std::cbrt(F.topLeftCorner<3, 3>().determinant());
+    const Mesh moved = sd_test::transformed(mesh, F);
+    std::vector<SD::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+    EXPECT_EQ(group.name, c.group) << "trial " << trial;
+    EXPECT_EQ(group.elements.size() + 1, group.order);
+    if(group.order > 1) {
+      EXPECT_LT((group.center - (F * truth.center.homogeneous()).head<3>()).norm(), 0.01 * diagonal(moved))
+          << "trial " << trial;
+    }
+    for(const Eigen::Vector3d& n : truth.planes)
+      EXPECT_TRUE(has_plane(group, R * n)) << "plane " << n.transpose() << ", trial " << trial;
+    for(const auto& a : truth.axes)
+      EXPECT_TRUE(has_rotation(group, R * a.first, a.second))
+          << a.second << "-fold axis " << a.first.transpose() << ", trial " << trial;
+    // and every element claimed maps the input onto itself, by the brute force's check
+    const sd_test::Brute_force_group_finder check(moved, c.tolerance);
+    for(const SD::Symmetry_group::Element& e : group.elements)
+      EXPECT_TRUE(check.holds(e.matrix)) << SD::to_string(found[e.symmetry].kind) << ", trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    CgalDataSet, PointGroupOfCgalMesh,
+    ::testing::Values(Cgal_mesh_case{"cube-meshed.off", "Oh"}, Cgal_mesh_case{"cheese-box.off", "Oh"},
+                      Cgal_mesh_case{"octahedron.off", "Oh"}, Cgal_mesh_case{"star.off", "Oh"},
+                      Cgal_mesh_case{"icosahedron.off", "Ih"}, Cgal_mesh_case{"beam.off", "D4h"},
+                      Cgal_mesh_case{"cross.off", "D4h"}, Cgal_mesh_case{"torus_quad.off", "D5h"},
+                      Cgal_mesh_case{"fandisk-box.off", "D2h"}, Cgal_mesh_case{"ellipe0.003.off", "D2h"},
+                      Cgal_mesh_case{"knot.off", "D4"}, Cgal_mesh_case{"eight.off", "D2", 5e-3},
+                      Cgal_mesh_case{"knot2.off", "C2"}, Cgal_mesh_case{"open_cube.off", "C4v"},
+                      Cgal_mesh_case{"handle.off", "C2v"}, Cgal_mesh_case{"corner_poly.off", "C2v"},
+                      Cgal_mesh_case{"double-torus-example.off", "C2v", 5e-3},
+                      Cgal_mesh_case{"triceratops.off", "Cs"}, Cgal_mesh_case{"cow.off", "Cs"},
+                      Cgal_mesh_case{"camel.off", "Cs"}, Cgal_mesh_case{"homer.off", "Cs"},
+                      Cgal_mesh_case{"anchor.off", "Cs"},
+                      // asymmetric controls: no global symmetry claimed
+                      Cgal_mesh_case{"bunny00.off", "C1"}, Cgal_mesh_case{"elephant.off", "C1"},
+                      Cgal_mesh_case{"fandisk.off", "C1"}),
+    [](const ::testing::TestParamInfo<Cgal_mesh_case>& info) {
+      std::string name = info.param.file;
+      name = name.substr(0, name.find('.'));
+      for(char& ch : name)
+        if(!std::isalnum(static_cast<unsigned char>(ch)))
+          ch = '_';
+      return name;
+    });
+
+// ---- point groups from ideal generators ------------------------------------
+
+namespace {
+
+Eigen::Matrix3d rotation_about(const Eigen::Vector3d& d, double angle)
+{
+  return Eigen::AngleAxisd(angle, d.normalized()).toRotationMatrix();
+}
+
+Eigen::Matrix3d mirror(const Eigen::Vector3d& n)
+{
+  return Eigen::Matrix3d::Identity() - 2 * n.normalized() * n.normalized().transpose();
+}
+
+std::vector<Eigen::Matrix3d> generated(const std::vector<Eigen::Matrix3d>& generators)
+{
+  std::vector<Eigen::Matrix3d> elements{Eigen::Matrix3d::Identity()};
+  EXPECT_TRUE(SD::internal::close_group(elements, generators, 240));
+  return elements;
+}
+
+} // namespace
+
+TEST(PointGroup, SchoenfliesNamesOfTextbookGroups)
+{
+  // every family, generated from textbook generators in a random frame
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const double phi = (1 + std::sqrt(5.)) / 2;
+  const std::vector<std::pair<std::string, std::vector<Eigen::Matrix3d> > > cases{
+      {"C1", {}},
+      {"Cs", {mirror(z)}},
+      {"Ci", {-I}},
+      {"C5", {rotation_about(z, 2 * M_PI / 5)}},
+      {"C3v", {rotation_about(z, 2 * M_PI / 3), mirror(x)}},
+      {"C4h", {rotation_about(z, M_PI / 2), mirror(z)}},
+      {"C3h", {rotation_about(z, 2 * M_PI / 3), mirror(z)}},
+      {"S4", {Eigen::Matrix3d(mirror(z) * rotation_about(z, M_PI / 2))}},
+      {"S6", {Eigen::Matrix3d(mirror(z) * rotation_about(z, M_PI / 3))}},
+      {"D3", {rotation_about(z, 2 * M_PI / 3), rotation_about(x, M_PI)}},
+      {"D2h", {rotation_about(z, M_PI), rotation_about(x, M_PI), -I}},
+      {"D3h", {rotation_about(z, 2 * M_PI / 3), rotation_about(x, M_PI), mirror(z)}},
+      {"D3d", {rotation_about(z, 2 * M_PI / 3), rotation_about(x, M_PI), -I}},
+      {"D2d", {rotation_about(z, M_PI), rotation_about(x, M_PI), mirror(x - y)}},
+      {"D10h", {rotation_about(z, M_PI / 5), rotation_about(x, M_PI), mirror(z)}},
+      {"T", {rotation_about(z, M_PI), rotation_about(x + y + z, 2 * M_PI / 3)}},
+      {"Td", {rotation_about(z, M_PI), rotation_about(x + y + z, 2 * M_PI / 3), mirror(x - y)}},
+      {"Th", {rotation_about(z, M_PI), rotation_about(x + y + z, 2 * M_PI / 3), -I}},
+      {"O", {rotation_about(z, M_PI / 2), rotation_about(x + y + z, 2 * M_PI / 3)}},
+      {"Oh", {rotation_about(z, M_PI / 2), rotation_about(x + y + z, 2 * M_PI / 3), -I}},
+      {"I", {rotation_about(Eigen::Vector3d(0, 1, phi), 2 * M_PI / 5), rotation_about(z, M_PI)}},
+      {"Ih", {rotation_about(Eigen::Vector3d(0, 1, phi), 2 * M_PI / 5), rotation_about(z, M_PI), -I}}};
+  const std::map<std::string, std::size_t> orders{{"C1", 1},  {"Cs", 2},   {"Ci", 2},  {"C5", 5},  {"C3v", 6},
+                                                  {"C4h", 8}, {"C3h", 6},  {"S4", 4},  {"S6", 6},  {"D3", 6},
+                                                  {"D2h", 8}, {"D3h", 12}, {"D3d", 12}, {"D2d", 8}, {"D10h", 40},
+                                                  {"T", 12},  {"Td", 24},  {"Th", 24}, {"O", 24}, {"Oh", 48},
+                                                  {"I", 60},  {"Ih", 120}};
+  sd_test::Random rnd(71);
+  for(const auto& c : cases) {
+    const Eigen::Matrix3d W = rnd.rotation();
+    std::vector<Eigen::Matrix3d> generators;
+    for(const Eigen::Matrix3d& g : c.second)
+      generators.push_back(W * g * W.transpose());
+    const std::vector<Eigen::Matrix3d> elements = generated(generators);
+    EXPECT_EQ(elements.size(), orders.at(c.first)) << c.first;
+    EXPECT_EQ(SD::internal::schoenflies_name(elements), c.first);
+  }
+}
+
+TEST(PointGroup, AveragingMakesAnApproximateGroupExact)
+{
+  // Oh from generators off by half a degree: the closure holds within its
+  // tolerance, and after the averaging every product is an element to 1e-9
+  sd_test::Random rnd(72);
+  auto off = [&](const Eigen::Matrix3d& Q) { return Eigen::Matrix3d(rotation_about(rnd.unit_vector(), M_PI / 360) * Q); };
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  std::vector<Eigen::Matrix3d> elements =
+      generated({off(rotation_about(z, M_PI / 2)), off(rotation_about(x + y + z, 2 * M_PI / 3)), off(mirror(x))});
+  ASSERT_EQ(elements.size(), 48u);
+  double worst = 0;
+  for(const Eigen::Matrix3d& g : elements)
+    for(const Eigen::Matrix3d& h : elements) {
+      const Eigen::Matrix3d gh = g * h;
+      worst = std::max(worst, (elements[SD::internal::nearest_element(elements, gh)] - gh).norm());
+    }
+  EXPECT_GT(worst, 1e-3);
+  SD::internal::make_exact_group(elements);
+  worst = 0;
+  for(const Eigen::Matrix3d& g : elements) {
+    EXPECT_LT((g.transpose() * g - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    for(const Eigen::Matrix3d& h : elements) {
+      const Eigen::Matrix3d gh = g * h;
+      worst = std::max(worst, (elements[SD::internal::nearest_element(elements, gh)] - gh).norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_EQ(SD::internal::schoenflies_name(elements), "Oh");
 }

@@ -79,6 +79,9 @@ struct Symmetry
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();
   bool has_axis = false;  ///< whether the axis fields apply
   bool has_plane = false; ///< whether the plane fields apply
+  /// whether `find_symmetry_group()` added it (a product of other symmetries, or a principal axis of
+  /// the inertia), not the votes
+  bool composed = false;
 };
 
 /// \cond SKIP_IN_MANUAL

@@ -70,7 +70,7 @@ inline bool noise_sets_tolerance(const Sample_set& samples)
 
 // Normals of a noisy mesh or scan are averaged over 10 noise levels (nothing
 // on a clean one, whose noise level is below its elements' size).
-inline double normal_smoothing_radius(const Sample_set& samples) { return 10. * samples.noise.level; }
+inline double normal_smoothing_radius(double noise_level) { return 10. * noise_level; }
 
 // The pipeline after sampling, for meshes and point sets alike: `sample`
 // returns the Sample_set, `make_surface()` the surface the extraction works
@@ -347,7 +347,7 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
                                                       get_const_property_map(CGAL::vertex_point, mesh));
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(mesh, np); },
                                                      [&](const Sample_set& samples) {
-                                                       return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples));
+                                                       return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level));
                                                      },
                                                      out, np, statistics);
 }
@@ -388,7 +388,7 @@ OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, c
     std::vector<Eigen::Vector3d> positions, normals;
     internal::point_set_coordinates(points, np, positions, normals);
     return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag(),
-                                     internal::normal_smoothing_radius(samples));
+                                     internal::normal_smoothing_radius(samples.noise.level));
   };
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(points, np); },
                                                      make_surface, out, np, statistics);

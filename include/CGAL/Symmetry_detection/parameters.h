@@ -25,6 +25,7 @@ enum kernel_size_ratio_t { kernel_size_ratio };
 enum number_of_seeds_t { number_of_seeds };
 enum minimum_area_ratio_t { minimum_area_ratio };
 enum maximum_number_of_symmetries_t { maximum_number_of_symmetries };
+enum global_area_ratio_t { global_area_ratio };
 } // namespace internal_np
 /// \endcond
 
@@ -59,6 +60,7 @@ constexpr double clustering_epsilon = 0.02;
 constexpr double clustering_gamma = 1.0;
 constexpr double minimum_area_ratio = 0.02;       ///< `minimum_area_ratio`
 constexpr std::size_t maximum_number_of_symmetries = 30; ///< `maximum_number_of_symmetries`
+constexpr double global_area_ratio = 0.85;        ///< `global_area_ratio`
 } // namespace defaults
 
 /// \cond SKIP_IN_MANUAL
@@ -98,6 +100,8 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)
 CGAL_SYMMETRY_DETECTION_PARAMETER(minimum_area_ratio)
 /// number of most-voted modes extracted. Default 30.
 CGAL_SYMMETRY_DETECTION_PARAMETER(maximum_number_of_symmetries)
+/// smallest region of an element of the point group (`find_symmetry_group()`), over the total area. Default 0.85.
+CGAL_SYMMETRY_DETECTION_PARAMETER(global_area_ratio)
 
 #undef CGAL_SYMMETRY_DETECTION_PARAMETER
 

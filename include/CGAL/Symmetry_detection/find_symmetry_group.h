@@ -1,0 +1,544 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_FIND_SYMMETRY_GROUP_H
+#define CGAL_SYMMETRY_DETECTION_FIND_SYMMETRY_GROUP_H
+
+#include <CGAL/Symmetry_detection/Symmetry_group.h>
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/internal/point_group.h>
+
+#include <CGAL/for_each.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The symmetries that may belong to the point group of the whole input:
+// isometries with a fixed point whose region covers `global_area` of it.
+inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry>& symmetries, double global_area)
+{
+  std::vector<std::size_t> candidates;
+  for(std::size_t k = 0; k < symmetries.size(); ++k) {
+    const Symmetry& s = symmetries[k];
+    const bool point_fixing = s.kind == Symmetry_kind::rotation || s.kind == Symmetry_kind::reflection ||
+                              s.kind == Symmetry_kind::rotoreflection || s.kind == Symmetry_kind::point_reflection;
+    if(point_fixing && s.area_rel >= global_area)
+      candidates.push_back(k);
+  }
+  return candidates;
+}
+
+// The point the candidates all fix (least squares on A c + b = c), the
+// worst one dropped while one misses it by more than `tolerance`. Among the
+// points of an underdetermined system (one axis, one plane), the one nearest
+// to `centroid`.
+inline Eigen::Vector3d common_fixed_point(const std::vector<Symmetry>& symmetries, std::vector<std::size_t>& candidates,
+                                          double tolerance, const Eigen::Vector3d& centroid)
+{
+  for(;;) {
+    Eigen::Matrix3d M = 1e-6 * Eigen::Matrix3d::Identity();
+    Eigen::Vector3d r = 1e-6 * centroid;
+    for(std::size_t k : candidates) {
+      const Eigen::Matrix3d D = Eigen::Matrix3d::Identity() - symmetries[k].matrix.topLeftCorner<3, 3>();
+      M += D.transpose() * D;
+      r += D.transpose() * symmetries[k].matrix.topRightCorner<3, 1>();
+    }
+    const Eigen::Vector3d c = M.ldlt().solve(r);
+    std::size_t worst = 0;
+    double worst_miss = 0;
+    for(std::size_t i = 0; i < candidates.size(); ++i) {
+      const double miss = ((symmetries[candidates[i]].matrix * c.homogeneous()).head<3>() - c).norm();
+      if(miss > worst_miss) {
+        worst_miss = miss;
+        worst = i;
+      }
+    }
+    if(worst_miss <= tolerance || candidates.empty())
+      return c;
+    candidates.erase(candidates.begin() + worst);
+  }
+}
+
+// The isometry x -> c + Q (x - c).
+inline Eigen::Matrix4d about_point(const Eigen::Matrix3d& Q, const Eigen::Vector3d& c)
+{
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Q;
+  T.topRightCorner<3, 1>() = c - Q * c;
+  return T;
+}
+
+// What the symmetry-group search works with: the surface, a strided subset
+// of its elements to test transformations on, and the detection's tolerance.
+template <class Surface>
+struct Group_context
+{
+  const Surface& surface;
+  std::vector<std::size_t> probes;
+  double probe_area = 0;
+  double tolerance, global_area;
+
+  Group_context(const Surface& s, double tol, double area) : surface(s), tolerance(tol), global_area(area)
+  {
+    const std::size_t stride = (std::max<std::size_t>)(1, surface.number_of_faces() / 2000);
+    for(std::size_t f = 0; f < surface.number_of_faces(); f += stride) {
+      probes.push_back(f);
+      probe_area += surface.area(f);
+    }
+  }
+
+  // the fraction of the probes' area that T maps onto the surface
+  double mapped_area_ratio(const Eigen::Matrix4d& T) const
+  {
+    const Eigen::Matrix3d normal_map = Eigen::Matrix3d(T.topLeftCorner<3, 3>()).inverse().transpose();
+    double mapped = 0;
+    for(std::size_t f : probes)
+      mapped += maps_onto(surface, T, normal_map, f, tolerance) ? surface.area(f) : 0.;
+    return probe_area > 0 ? mapped / probe_area : 0.;
+  }
+
+  // whether T maps at least `ratio` of the probes' area onto the surface
+  // (stops as soon as it cannot: most candidates of a search fail early)
+  bool maps_at_least(const Eigen::Matrix4d& T, double ratio) const
+  {
+    const Eigen::Matrix3d normal_map = Eigen::Matrix3d(T.topLeftCorner<3, 3>()).inverse().transpose();
+    double missed = 0;
+    for(std::size_t f : probes)
+      if(!maps_onto(surface, T, normal_map, f, tolerance) && (missed += surface.area(f)) > (1 - ratio) * probe_area)
+        return false;
+    return probe_area > 0;
+  }
+
+  Eigen::Vector3d area_centroid() const
+  {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for(std::size_t f = 0; f < surface.number_of_faces(); ++f)
+      c += surface.area(f) * surface.centroid(f);
+    return c / surface.total_area();
+  }
+};
+
+// The index of the symmetry that is T (or its inverse, `inverse`), or
+// `symmetries.size()`: of the same kind, and the same within twice the
+// tolerance on average over the probes, as the detection merges duplicates.
+template <class Surface>
+std::size_t matching_symmetry(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
+                              const Eigen::Matrix4d& T, double scale, bool& inverse)
+{
+  const Eigen::Matrix4d T_inv = T.inverse();
+  Symmetry kind_of_T;
+  kind_of_T.matrix = T;
+  classify(kind_of_T, scale);
+  const std::size_t stride = (std::max<std::size_t>)(1, context.probes.size() / 200);
+  for(std::size_t k = 0; k < symmetries.size(); ++k) {
+    const Eigen::Matrix4d& A = symmetries[k].matrix;
+    if(symmetries[k].kind != kind_of_T.kind)
+      continue;
+    double d = 0, d_inv = 0;
+    std::size_t n = 0;
+    for(std::size_t i = 0; i < context.probes.size(); i += stride, ++n) {
+      const Eigen::Vector4d p = context.surface.centroid(context.probes[i]).homogeneous();
+      d += ((A - T) * p).template head<3>().norm();
+      d_inv += ((A - T_inv) * p).template head<3>().norm();
+    }
+    if((std::min)(d, d_inv) < 2. * context.tolerance * n) {
+      inverse = d_inv < d;
+      return k;
+    }
+  }
+  return symmetries.size();
+}
+
+// A symmetry for the group element T, which no vote found: its region is
+// every element T maps onto the surface (it is global), measured as in the
+// detection.
+template <class ConcurrencyTag, class Surface>
+Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::Matrix4d& T,
+                           const Detection_statistics& statistics)
+{
+  const Surface& surface = context.surface;
+  const Eigen::Matrix3d normal_map = Eigen::Matrix3d(T.topLeftCorner<3, 3>()).inverse().transpose();
+  std::vector<std::size_t> all(surface.number_of_faces());
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  std::vector<char> mapped(all.size(), 0);
+  CGAL::for_each<ConcurrencyTag>(all, [&](std::size_t f) {
+    mapped[f] = maps_onto(surface, T, normal_map, f, context.tolerance) ? 1 : 0;
+    return true;
+  });
+  Symmetry s;
+  s.matrix = T;
+  s.composed = true;
+  for(std::size_t f : all)
+    if(mapped[f])
+      s.region_faces.push_back(f);
+  s.region_area = area_of(surface, s.region_faces);
+  s.area_rel = s.region_area / surface.total_area();
+  const std::vector<double> errors = distances(surface, T, region_points(surface, s.region_faces));
+  double sum = 0;
+  for(double e : errors)
+    sum += e * e;
+  s.rms_error = errors.empty() ? 0. : std::sqrt(sum / errors.size());
+  s.rms_error_rel = statistics.bbox_diagonal > 0 ? s.rms_error / statistics.bbox_diagonal : 0.;
+  classify(s, statistics.scale);
+  const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
+  s.log = Sim3_log_map<>().log(improper ? Eigen::Matrix4d(statistics.reference_reflection * T) : T);
+  return s;
+}
+
+// The principal axis of `elements` (about c), if it holds for every angle:
+// a rotation by an irrational fraction of its step maps the surface too.
+template <class Surface>
+std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& context,
+                                               const std::vector<Eigen::Matrix3d>& elements, const Eigen::Vector3d& c,
+                                               double global_area)
+{
+  const std::vector<Rotation_axis> axes = rotation_axes(elements);
+  const Rotation_axis* principal = nullptr;
+  for(const Rotation_axis& a : axes)
+    if(!principal || a.order > principal->order)
+      principal = &a;
+  if(!principal)
+    return std::nullopt;
+  const double angle = 2 * M_PI * 0.381966 / principal->order; // golden section of the step
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, principal->direction).toRotationMatrix();
+  if(context.mapped_area_ratio(about_point(R, c)) < global_area)
+    return std::nullopt;
+  return principal->direction;
+}
+
+// The mirror normals and 2-fold axes in the plane of the unit vectors a
+// and b (a degenerate eigenspace of the inertia, where any direction may be
+// one) that map the surface, by a search in steps of 0.1 degree: each run
+// of consecutive directions that map it gives its middle one.
+template <class Surface>
+void search_circle(const Group_context<Surface>& context, const Eigen::Vector3d& c, const Eigen::Vector3d& a,
+                   const Eigen::Vector3d& b, std::vector<Eigen::Matrix3d>& offered)
+{
+  const int steps = 1800;
+  auto direction = [&](double k) { return Eigen::Vector3d(std::cos(k * M_PI / steps) * a + std::sin(k * M_PI / steps) * b); };
+  auto mirror = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::Matrix3d::Identity() - 2 * n * n.transpose()); };
+  auto half_turn = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, n).toRotationMatrix()); };
+  for(int type = 0; type < 2; ++type) {
+    auto isometry = [&](int k) { return type == 0 ? mirror(direction(k)) : half_turn(direction(k)); };
+    std::vector<char> maps(steps);
+    for(int k = 0; k < steps; ++k)
+      maps[k] = context.maps_at_least(about_point(isometry(k), c), context.global_area) ? 1 : 0;
+    for(int k = 0; k < steps; ++k) {
+      if(!maps[k] || maps[(k + steps - 1) % steps])
+        continue; // not the start of a run
+      int end = k;
+      while(end + 1 < k + steps && maps[(end + 1) % steps])
+        ++end;
+      const Eigen::Vector3d n = direction(0.5 * (k + end)); // direction(k + steps) = -direction(k): same isometry
+      offered.push_back(type == 0 ? mirror(n) : half_turn(n));
+    }
+  }
+}
+
+// Isometries about c the votes may have missed: a symmetry of the whole
+// surface maps its inertia tensor (about the centroid c) to itself, so each
+// eigenvector of a single eigenvalue is a mirror normal or a rotation axis
+// if any is, and the inversion always is a candidate. Along such an axis,
+// when the two other eigenvalues are equal (an axial tensor), rotations of
+// orders 3 to 12 are candidates too, and so are the mirror normals and
+// 2-fold axes that a search of the two equal eigenvalues' plane finds.
+template <class Surface>
+std::vector<Eigen::Matrix3d> principal_candidates(const Group_context<Surface>& context, const Eigen::Vector3d& c)
+{
+  const Surface& surface = context.surface;
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for(std::size_t f = 0; f < surface.number_of_faces(); ++f)
+    inertia += surface.area(f) * (surface.centroid(f) - c) * (surface.centroid(f) - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
+  const Eigen::Vector3d l = eigen.eigenvalues();
+  const double equal = 0.02 * l[2];
+  std::vector<Eigen::Matrix3d> offered{-Eigen::Matrix3d::Identity()};
+  for(int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    if(std::abs(l[k] - l[a]) < equal || std::abs(l[k] - l[b]) < equal)
+      continue;
+    const Eigen::Vector3d d = eigen.eigenvectors().col(k);
+    offered.push_back(Eigen::Matrix3d::Identity() - 2 * d * d.transpose());
+    offered.push_back(Eigen::AngleAxisd(M_PI, d).toRotationMatrix());
+    if(std::abs(l[a] - l[b]) < equal) {
+      for(int n = 3; n <= 12; ++n)
+        offered.push_back(Eigen::AngleAxisd(2 * M_PI / n, d).toRotationMatrix());
+      search_circle(context, c, eigen.eigenvectors().col(a), eigen.eigenvectors().col(b), offered);
+    }
+  }
+  return offered;
+}
+
+// The group about c generated by `offered` (orthogonal matrices), by
+// decreasing area mapped: one that maps the surface and is not yet in the group joins the
+// generators if the group it generates with them is finite and each new
+// element maps the surface too. The offered elements then replace their
+// products (of those that are the same element, the one that maps the most
+// of the surface), and the group is made exact near them: errors of the
+// measured ones average out over the group.
+struct Generated_group
+{
+  std::vector<Eigen::Matrix3d> elements{Eigen::Matrix3d::Identity()};
+  std::vector<Eigen::Matrix3d> generators;
+};
+
+template <class Surface>
+Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Eigen::Matrix3d>& offered,
+                               const Eigen::Vector3d& c, double global_area)
+{
+  const std::size_t cap = 240;
+  // of candidates that are the same element, the one that maps the most of
+  // the surface stands for them all (a vote's plane may be degrees off)
+  std::vector<double> score(offered.size());
+  for(std::size_t i = 0; i < offered.size(); ++i)
+    score[i] = context.mapped_area_ratio(about_point(offered[i], c));
+  auto best_like = [&](const Eigen::Matrix3d& Q) {
+    std::size_t best = offered.size();
+    for(std::size_t j = 0; j < offered.size(); ++j)
+      if((offered[j] - Q).norm() < point_group_tolerance && (best == offered.size() || score[j] > score[best]))
+        best = j;
+    return best;
+  };
+  // the ones that map the most of the surface first (the surest), in the
+  // order offered among equals
+  std::vector<std::size_t> order(offered.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return score[i] > score[j]; });
+  Generated_group group;
+  for(std::size_t i : order) {
+    if(score[i] < global_area)
+      continue;
+    const Eigen::Matrix3d Q = snap_angle(offered[best_like(offered[i])]);
+    if(contains(group.elements, Q))
+      continue;
+    std::vector<Eigen::Matrix3d> trial = group.elements, trial_generators = group.generators;
+    trial_generators.push_back(Q);
+    if(!close_group(trial, trial_generators, cap))
+      continue;
+    bool holds = true;
+    for(std::size_t e = group.elements.size(); e < trial.size() && holds; ++e)
+      holds = context.mapped_area_ratio(about_point(trial[e], c)) >= global_area;
+    if(!holds)
+      continue;
+    group.elements = std::move(trial);
+    group.generators = std::move(trial_generators);
+  }
+  for(std::size_t e = 1; e < group.elements.size(); ++e) {
+    const Eigen::Matrix3d& E = group.elements[e];
+    const std::size_t direct = best_like(E), inverse = best_like(E.transpose());
+    if(inverse < offered.size() && (direct == offered.size() || score[inverse] > score[direct]))
+      group.elements[e] = offered[inverse].transpose();
+    else if(direct < offered.size())
+      group.elements[e] = offered[direct];
+  }
+  make_exact_group(group.elements);
+  return group;
+}
+
+// The group about c from the candidate symmetries that fix c (within the
+// tolerance), in vote order, then the principal candidates.
+template <class Surface>
+Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
+                               const std::vector<std::size_t>& candidates, const Eigen::Vector3d& c,
+                               double global_area)
+{
+  std::vector<Eigen::Matrix3d> offered;
+  for(std::size_t k : candidates)
+    if(((symmetries[k].matrix * c.homogeneous()).head<3>() - c).norm() <= context.tolerance)
+      offered.push_back(nearest_orthogonal(symmetries[k].matrix.topLeftCorner<3, 3>()));
+  for(const Eigen::Matrix3d& Q : principal_candidates(context, c))
+    offered.push_back(Q);
+  return generate_group(context, offered, c, global_area);
+}
+
+// The `global_area_ratio` of np, once the statistics are known to be those of a detection.
+template <class NamedParameters>
+double global_area_ratio(const Detection_statistics& statistics, const NamedParameters& np)
+{
+  if(!(statistics.tolerance > 0))
+    throw std::invalid_argument("find_symmetry_group: the statistics of detect_symmetries() are needed (no tolerance)");
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::global_area_ratio),
+                                            parameters::defaults::global_area_ratio);
+}
+
+template <class ConcurrencyTag, class Surface>
+Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>& symmetries,
+                                   const Detection_statistics& statistics, double global_area)
+{
+  const Group_context<Surface> context(surface, statistics.tolerance, global_area);
+  Symmetry_group group;
+  const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
+  // A symmetry of the whole surface fixes its area centroid: the group is
+  // generated about it first (the point the candidates fix is not precise
+  // where they slide along large flat faces), then about that point if it
+  // is elsewhere (regions of 85%) and gives a larger group.
+  group.center = context.area_centroid();
+  Generated_group generated = generate_group(context, symmetries, candidates, group.center, global_area);
+  std::vector<std::size_t> consistent = candidates;
+  const Eigen::Vector3d fixed = common_fixed_point(symmetries, consistent, statistics.tolerance, group.center);
+  if((fixed - group.center).norm() > statistics.tolerance) {
+    Generated_group other = generate_group(context, symmetries, consistent, fixed, global_area);
+    if(other.elements.size() > generated.elements.size()) {
+      generated = std::move(other);
+      group.center = fixed;
+    }
+  }
+  const std::vector<Eigen::Matrix3d>& elements = generated.elements;
+  group.order = elements.size();
+  const std::optional<Eigen::Vector3d> axis = continuous_axis(context, elements, group.center, global_area);
+  group.continuous = bool(axis);
+  group.name = axis ? continuous_group_name(elements, *axis) : schoenflies_name(elements);
+  // every element but the identity, with the symmetry that is it (or its
+  // inverse); those no vote found become symmetries of their own, unless
+  // the group is continuous (its finite part found is arbitrary)
+  std::vector<std::size_t> symmetry_of(elements.size(), symmetries.size());
+  for(std::size_t e = 1; e < elements.size(); ++e) {
+    Symmetry_group::Element element;
+    element.matrix = about_point(elements[e], group.center);
+    element.symmetry = matching_symmetry(context, symmetries, element.matrix, statistics.scale, element.inverse);
+    if(element.symmetry == symmetries.size()) {
+      if(group.continuous)
+        continue;
+      symmetries.push_back(composed_symmetry<ConcurrencyTag>(context, element.matrix, statistics));
+    }
+    symmetry_of[e] = element.symmetry;
+    group.elements.push_back(element);
+  }
+  for(const Eigen::Matrix3d& g : generated.generators) {
+    const std::size_t e = nearest_element(elements, g);
+    if(symmetry_of[e] < symmetries.size())
+      group.generators.push_back(symmetry_of[e]);
+  }
+  return group;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+finds the point group of the whole triangle mesh `mesh` among its detected
+symmetries, completes it by composition, and names it.
+
+The candidates are the detected rotations, reflections, rotoreflections and
+point reflections whose region covers at least `global_area_ratio` of the
+surface. A symmetry of the whole surface fixes its area centroid, so the
+group is generated about it, from the candidates that fix it within the
+detection's tolerance; if the point the candidates fix (least squares, a
+candidate that misses it by more than the tolerance dropped) is elsewhere,
+the group generated about that point is taken when it is larger (regions
+of 85% need not fix the centroid). After the candidates come the
+isometries the votes may have missed: a global symmetry maps the surface's
+inertia tensor about the centroid to itself, so the eigenvectors of single
+eigenvalues are tried as mirror normals and 2-fold axes (and as axes of
+orders 3 to 12 when the two other eigenvalues are equal, and then the
+mirror normals and 2-fold axes in their plane, searched in steps of 0.1
+degree), and so is the inversion. The candidates' linear parts are made orthogonal
+and their angles snapped to the nearest
+\f$ 2\pi k / n \f$ (\f$ n \le 60 \f$) when within 0.01 rad. Taken by
+decreasing area mapped (then votes), a candidate joins the generators if the group they
+generate is finite (at most 240 elements; two elements are the same within
+0.1 in Frobenius norm) and every new element of it maps at least
+`global_area_ratio` of the surface onto the surface, within the tolerance
+(`statistics.tolerance`) and with agreeing normals, as the detection's
+regions do. The measured elements then replace their products, and the
+group is made exact near them by averaging over it (Grove, Karcher and
+Ruh's correction of an approximate representation), so the errors of the
+measured elements average out. Compositions recover the elements whose votes were weak or
+missed: each element that neither it nor its inverse is among `symmetries`
+is appended to `symmetries`, with `Symmetry::composed` set (found by no
+vote: a composition or a principal axis), no votes, and
+the faces it maps onto the surface as its region (except for a
+continuous group, whose finite part found is arbitrary: only its
+elements among `symmetries` are listed).
+
+The name is the Schoenflies symbol of the group (`C1`, `Cs`, `Ci`, `Cn`,
+`Cnv`, `Cnh`, `S2n`, `Dn`, `Dnh`, `Dnd`, `T`, `Td`, `Th`, `O`, `Oh`,
+`I`, `Ih`); when a rotation about the principal axis by an irrational
+fraction of its step also maps the surface (a surface of revolution), the
+group is continuous: `Cinf`, `Cinfv` (with a mirror plane containing the
+axis), `Cinfh` (with one across it, or the inversion), `Dinf` (with a
+2-fold axis across it) or `Dinfh`, and its elements are the finite part
+found.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
+
+\param mesh the input of `detect_symmetries()`
+\param symmetries its output, in its order; the composed elements are appended
+\param statistics what `detect_symmetries()` measured (tolerance, noise level, scale)
+\param np optional named parameters among:
+\cgalNamedParamsBegin
+\cgalParam{`vertex_point_map`, the points of `mesh`, a readable property map, `get(CGAL::vertex_point\, mesh)`}
+\cgalParam{`parameters::global_area_ratio`, smallest region of an element of the group\, over the total area, `double`, 0.85}
+\cgalNamedParamsEnd
+
+\returns the group; its elements index `symmetries`.
+\throws std::invalid_argument if `statistics` has no tolerance while there are symmetries.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh,
+          class NamedParameters = CGAL::parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<!internal::is_point_range<PolygonMesh>::value, int> = 0
+#endif
+          >
+Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry>& symmetries,
+                                   const Detection_statistics& statistics,
+                                   const NamedParameters& np = CGAL::parameters::default_values())
+{
+  if(symmetries.empty())
+    return Symmetry_group();
+  const double global_area = internal::global_area_ratio(statistics, np);
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, mesh));
+  const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level));
+  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
+}
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+finds the point group of a point set with oriented normals among its
+detected symmetries: as `find_symmetry_group()` for a mesh, on the surface
+`detect_symmetries()` uses for a point set (a composed element's region
+holds indices of points).
+
+\param points the input of `detect_symmetries()`
+\param symmetries its output, in its order; the composed elements are appended
+\param statistics what `detect_symmetries()` measured
+\param np `point_map` and `normal_map` (required), and `parameters::global_area_ratio`
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class NamedParameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<internal::is_point_range<PointRange>::value, int> = 0
+#endif
+          >
+Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetry>& symmetries,
+                                   const Detection_statistics& statistics, const NamedParameters& np)
+{
+  if(symmetries.empty())
+    return Symmetry_group();
+  const double global_area = internal::global_area_ratio(statistics, np);
+  std::vector<Eigen::Vector3d> positions, normals;
+  internal::point_set_coordinates(points, np, positions, normals);
+  const internal::Point_set_index surface(std::move(positions), std::move(normals), ConcurrencyTag(),
+                                          internal::normal_smoothing_radius(statistics.noise_level));
+  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
+}
+
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_FIND_SYMMETRY_GROUP_H
