@@ -4,11 +4,12 @@
 // JSON (doc/Symmetry_detection/result-format.md) and as a table on standard output.
 //
 //   detect_symmetries [INPUT] [--json OUT.json] [--seed N] [--samples N]
-//                     [--threads N] [--no-reflections] [--no-orbits] [--rigid] [--quiet]
+//                     [--threads N] [--no-reflections] [--no-orbits] [--no-group] [--rigid] [--quiet]
 //
 // With no INPUT it runs on a built-in scene and says which.
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -58,7 +59,7 @@ struct Options
   unsigned seed = 0;
   std::size_t samples = SD::parameters::defaults::number_of_samples;
   int threads = 0;
-  bool reflections = true, orbits = true, rigid = false, quiet = false;
+  bool reflections = true, orbits = true, group = true, rigid = false, quiet = false;
 };
 
 bool isatty_stderr() { return ::isatty(2) == 1; }
@@ -101,13 +102,15 @@ Options parse(int argc, char** argv)
       o.reflections = false;
     else if(a == "--no-orbits")
       o.orbits = false;
+    else if(a == "--no-group")
+      o.group = false;
     else if(a == "--rigid")
       o.rigid = true;
     else if(a == "--quiet")
       o.quiet = true;
     else if(a == "--help" || a == "-h") {
       std::cout << "usage: detect_symmetries [INPUT.off|.ply|.obj|.stl|.xyz|.pwn] [--json OUT.json|-] [--seed N] [--samples N]\n"
-                   "                         [--threads N] [--no-reflections] [--no-orbits] [--rigid] [--quiet]\n";
+                   "                         [--threads N] [--no-reflections] [--no-orbits] [--no-group] [--rigid] [--quiet]\n";
       std::exit(0);
     } else if(!a.empty() && a[0] == '-')
       fail("unknown option " + a + " (see --help)");
@@ -358,6 +361,19 @@ int main(int argc, char** argv)
       SD::find_orbits(symmetries, stats, std::back_inserter(orbits), CGAL::parameters::random_seed(options.seed));
     const double orbits_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - orbits_start).count();
+    // the point group, after the orbits (whose members index the detected
+    // symmetries): its composed elements are appended to the symmetries
+    SD::Symmetry_group group;
+    const auto group_start = std::chrono::steady_clock::now();
+    if(options.group && points.empty())
+      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats);
+    else if(options.group)
+      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
+          points, symmetries, stats,
+          CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+    const double group_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - group_start).count();
     if(!options.quiet && isatty_stderr())
       std::fprintf(stderr, "\n");
     const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -384,8 +400,8 @@ int main(int argc, char** argv)
                       s.axis_point.y(), s.axis_point.z(), s.angle * 180 / M_PI);
       else
         std::snprintf(geometry, sizeof geometry, "vector (%.3g %.3g %.3g)", s.vector.x(), s.vector.y(), s.vector.z());
-      std::printf("%3zu  %-16s %6zu %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind).c_str(), s.votes, s.rms_error_rel,
-                  100 * s.area_rel, geometry,
+      std::printf("%3zu  %-16s %6s %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind).c_str(),
+                  s.composed ? "comp." : std::to_string(s.votes).c_str(), s.rms_error_rel, 100 * s.area_rel, geometry,
                   std::abs(s.scale - 1) > 1e-2 ? (" scale " + std::to_string(s.scale)).c_str() : "");
     }
     if(symmetries.empty())
@@ -412,6 +428,18 @@ int main(int argc, char** argv)
         std::printf("no orbit found\n");
     }
 
+    if(options.group) {
+      std::string generators;
+      for(std::size_t g : group.generators)
+        generators += (generators.empty() ? "" : ",") + std::to_string(g);
+      std::size_t composed = 0;
+      for(const SD::Symmetry& s : symmetries)
+        composed += s.composed ? 1 : 0;
+      std::printf("group %s: %s%zu elements about (%.3g %.3g %.3g), generators %s; %zu found by composition (comp.)\n",
+                  group.name.c_str(), group.continuous ? "continuous, " : "", group.order, group.center.x(),
+                  group.center.y(), group.center.z(), generators.empty() ? "none" : generators.c_str(), composed);
+    }
+
     if(options.json.empty())
       return 0;
     // ---- JSON (result-format.md)
@@ -427,7 +455,9 @@ int main(int argc, char** argv)
       << num(stats.kernel_size) << ", \"kernel_size_ratio\": " << num(SD::parameters::defaults::kernel_size_ratio)
       << ", \"rigid_only\": " << (options.rigid ? "true" : "false")
       << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
-      << (options.orbits ? "true" : "false") << ", \"umbilic_ratio\": " << num(SD::parameters::defaults::umbilic_ratio)
+      << (options.orbits ? "true" : "false") << ", \"group\": " << (options.group ? "true" : "false")
+      << ", \"global_area_ratio\": " << num(SD::parameters::defaults::global_area_ratio)
+      << ", \"umbilic_ratio\": " << num(SD::parameters::defaults::umbilic_ratio)
       << ", \"flatness_threshold\": " << num(SD::parameters::defaults::flatness_threshold)
       << ", \"number_of_neighbors\": " << stats.number_of_neighbors
       << ", \"curvature_tolerance\": " << num(SD::parameters::defaults::curvature_tolerance)
@@ -440,7 +470,7 @@ int main(int argc, char** argv)
       << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters
       << ", \"threads\": " << threads << "},\n";
     j << "  \"timings_ms\": {\"sampling\": " << num(stats.timings_ms[0]) << ", \"pairing\": " << num(stats.timings_ms[1])
-      << ", \"clustering\": " << num(stats.timings_ms[2]) << ", \"orbits\": " << num(orbits_ms) << ", \"extraction\": "
+      << ", \"clustering\": " << num(stats.timings_ms[2]) << ", \"orbits\": " << num(orbits_ms) << ", \"group\": " << num(group_ms) << ", \"extraction\": "
       << num(stats.timings_ms[3]) << ", \"total\": " << num(total_ms) << "},\n";
     j << "  \"symmetries\": [";
     for(std::size_t k = 0; k < symmetries.size(); ++k) {
@@ -451,7 +481,7 @@ int main(int argc, char** argv)
         j << (i ? ", " : "") << num(s.log[i]);
       j << "], \"scale\": " << num(s.scale) << ", \"votes\": " << s.votes << ", \"rms_error_rel\": "
         << num(s.rms_error_rel) << ", \"region\": {\"faces\": " << s.region_faces.size() << ", \"area_rel\": "
-        << num(s.area_rel) << "}";
+        << num(s.area_rel) << "}, \"composed\": " << (s.composed ? "true" : "false");
       if(s.has_axis)
         j << ", \"axis\": {\"point\": " << vec(s.axis_point) << ", \"direction\": " << vec(s.axis_direction)
           << ", \"angle_deg\": " << num(s.angle * 180 / M_PI) << "}";
@@ -485,7 +515,22 @@ int main(int argc, char** argv)
         j << ", \"axis\": {\"point\": " << vec(o.axis_point) << ", \"direction\": " << vec(o.axis_direction) << "}";
       j << ", \"step\": " << vec(o.step) << "}";
     }
-    j << (orbits.empty() ? "" : "\n  ") << "]\n}\n";
+    j << (orbits.empty() ? "" : "\n  ") << "]";
+    if(options.group) {
+      j << ",\n  \"group\": {\"name\": " << quoted(group.name) << ", \"order\": " << group.order
+        << ", \"continuous\": " << (group.continuous ? "true" : "false") << ", \"center\": " << vec(group.center)
+        << ", \"generators\": [";
+      for(std::size_t g = 0; g < group.generators.size(); ++g)
+        j << (g ? ", " : "") << group.generators[g];
+      j << "], \"elements\": [";
+      for(std::size_t e = 0; e < group.elements.size(); ++e) {
+        const SD::Symmetry_group::Element& x = group.elements[e];
+        j << (e ? ",\n" : "\n") << "    {\"symmetry\": " << x.symmetry << ", \"inverse\": " << (x.inverse ? "true" : "false")
+          << ", \"type\": " << quoted(SD::to_string(symmetries[x.symmetry].kind)) << ", \"matrix\": " << matrix(x.matrix) << "}";
+      }
+      j << (group.elements.empty() ? "" : "\n  ") << "]}";
+    }
+    j << "\n}\n";
     if(options.json == "-") {
       std::cout << j.str();
     } else {
