@@ -18,3 +18,8 @@ target_include_directories(benchmark_pipeline PRIVATE ${CMAKE_SOURCE_DIR}/test/S
 add_executable(benchmark_noise benchmark_noise.cpp)
 sd_program(benchmark_noise)
 target_include_directories(benchmark_noise PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
+
+# point groups of CGAL's meshes against the brute force of the test code
+add_executable(benchmark_groups benchmark_groups.cpp)
+sd_program(benchmark_groups)
+target_include_directories(benchmark_groups PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
