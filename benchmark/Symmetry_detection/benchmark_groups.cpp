@@ -55,24 +55,18 @@ int main(int argc, char** argv)
     const SD::Symmetry_group group = SD::find_symmetry_group<Par>(mesh, found, stats);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
+    // read from the elements' matrices, as the test does
+    auto in_group = [&](const Eigen::Matrix3d& Q) {
+      for(const SD::Symmetry_group::Element& e : group.elements)
+        if((e.matrix.topLeftCorner<3, 3>() - Q).norm() < 0.05 || (e.matrix.topLeftCorner<3, 3>() - Q.transpose()).norm() < 0.05)
+          return true;
+      return false;
+    };
     std::size_t planes = 0, rotations = 0, confirmed = 0;
     for(const Eigen::Vector3d& n : truth.planes)
-      for(const SD::Symmetry_group::Element& e : group.elements) {
-        const SD::Symmetry& s = found[e.symmetry];
-        if(s.kind == SD::Symmetry_kind::reflection && std::abs(s.plane_normal.dot(n)) > std::cos(M_PI / 180)) {
-          ++planes;
-          break;
-        }
-      }
+      planes += in_group(Eigen::Matrix3d::Identity() - 2 * n * n.transpose()) ? 1 : 0;
     for(const auto& a : truth.axes)
-      for(const SD::Symmetry_group::Element& e : group.elements) {
-        const SD::Symmetry& s = found[e.symmetry];
-        if(s.kind == SD::Symmetry_kind::rotation && std::abs(s.axis_direction.dot(a.first)) > std::cos(M_PI / 180) &&
-           std::abs(s.angle - 2 * M_PI / a.second) < M_PI / 180) {
-          ++rotations;
-          break;
-        }
-      }
+      rotations += in_group(Eigen::AngleAxisd(2 * M_PI / a.second, a.first).toRotationMatrix()) ? 1 : 0;
     for(const SD::Symmetry_group::Element& e : group.elements)
       confirmed += finder.holds(e.matrix) ? 1 : 0;
     std::printf("%-26s %7zu %-32s %-8s %4zu/%-3zu %4zu/%-3zu %4zu/%-4zu %9.0f\n", file.c_str(), std::size_t(mesh.number_of_faces()),
