@@ -31,14 +31,6 @@ struct Brute_force_group
   std::vector<Eigen::Vector3d> planes;                // unit normals of the mirror planes through the center
   std::vector<std::pair<Eigen::Vector3d, int> > axes; // rotation axes through the center and their orders
   bool inversion = false;
-
-  std::size_t axes_of_order(int n) const
-  {
-    std::size_t k = 0;
-    for(const auto& a : axes)
-      k += a.second == n ? 1 : 0;
-    return k;
-  }
 };
 
 class Brute_force_group_finder
@@ -124,8 +116,6 @@ public:
   }
 
   bool holds(const Eigen::Matrix4d& T) const { return mapped_fraction(T, m_tolerance) >= m_fraction; }
-
-  const Eigen::Vector3d& center() const { return m_center; }
 
 private:
   double distance(const Eigen::Matrix4d& T, const Eigen::Vector3d& p) const
