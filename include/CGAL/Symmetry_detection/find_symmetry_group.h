@@ -199,8 +199,7 @@ Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::M
 // a rotation by an irrational fraction of its step maps the surface too.
 template <class Surface>
 std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& context,
-                                               const std::vector<Eigen::Matrix3d>& elements, const Eigen::Vector3d& c,
-                                               double global_area)
+                                               const std::vector<Eigen::Matrix3d>& elements, const Eigen::Vector3d& c)
 {
   const std::vector<Rotation_axis> axes = rotation_axes(elements);
   const Rotation_axis* principal = nullptr;
@@ -211,7 +210,7 @@ std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& con
     return std::nullopt;
   const double angle = 2 * M_PI * 0.381966 / principal->order; // golden section of the step
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, principal->direction).toRotationMatrix();
-  if(context.mapped_area_ratio(about_point(R, c)) < global_area)
+  if(!context.maps_at_least(about_point(R, c), context.global_area))
     return std::nullopt;
   return principal->direction;
 }
@@ -294,7 +293,7 @@ struct Generated_group
 
 template <class Surface>
 Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Eigen::Matrix3d>& offered,
-                               const Eigen::Vector3d& c, double global_area)
+                               const Eigen::Vector3d& c)
 {
   const std::size_t cap = 240;
   // of candidates that are the same element, the one that maps the most of
@@ -316,7 +315,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
   std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return score[i] > score[j]; });
   Generated_group group;
   for(std::size_t i : order) {
-    if(score[i] < global_area)
+    if(score[i] < context.global_area)
       continue;
     const Eigen::Matrix3d Q = snap_angle(offered[best_like(offered[i])]);
     if(contains(group.elements, Q))
@@ -327,7 +326,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
       continue;
     bool holds = true;
     for(std::size_t e = group.elements.size(); e < trial.size() && holds; ++e)
-      holds = context.mapped_area_ratio(about_point(trial[e], c)) >= global_area;
+      holds = context.maps_at_least(about_point(trial[e], c), context.global_area);
     if(!holds)
       continue;
     group.elements = std::move(trial);
@@ -349,8 +348,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
 // tolerance), in vote order, then the principal candidates.
 template <class Surface>
 Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
-                               const std::vector<std::size_t>& candidates, const Eigen::Vector3d& c,
-                               double global_area)
+                               const std::vector<std::size_t>& candidates, const Eigen::Vector3d& c)
 {
   std::vector<Eigen::Matrix3d> offered;
   for(std::size_t k : candidates)
@@ -358,7 +356,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
       offered.push_back(nearest_orthogonal(symmetries[k].matrix.topLeftCorner<3, 3>()));
   for(const Eigen::Matrix3d& Q : principal_candidates(context, c))
     offered.push_back(Q);
-  return generate_group(context, offered, c, global_area);
+  return generate_group(context, offered, c);
 }
 
 // The `global_area_ratio` of np, once the statistics are known to be those of a detection.
@@ -383,11 +381,11 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>
   // where they slide along large flat faces), then about that point if it
   // is elsewhere (regions of 85%) and gives a larger group.
   group.center = context.area_centroid();
-  Generated_group generated = generate_group(context, symmetries, candidates, group.center, global_area);
+  Generated_group generated = generate_group(context, symmetries, candidates, group.center);
   std::vector<std::size_t> consistent = candidates;
   const Eigen::Vector3d fixed = common_fixed_point(symmetries, consistent, statistics.tolerance, group.center);
   if((fixed - group.center).norm() > statistics.tolerance) {
-    Generated_group other = generate_group(context, symmetries, consistent, fixed, global_area);
+    Generated_group other = generate_group(context, symmetries, consistent, fixed);
     if(other.elements.size() > generated.elements.size()) {
       generated = std::move(other);
       group.center = fixed;
@@ -395,7 +393,7 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>
   }
   const std::vector<Eigen::Matrix3d>& elements = generated.elements;
   group.order = elements.size();
-  const std::optional<Eigen::Vector3d> axis = continuous_axis(context, elements, group.center, global_area);
+  const std::optional<Eigen::Vector3d> axis = continuous_axis(context, elements, group.center);
   group.continuous = bool(axis);
   group.name = axis ? continuous_group_name(elements, *axis) : schoenflies_name(elements);
   // every element but the identity, with the symmetry that is it (or its
