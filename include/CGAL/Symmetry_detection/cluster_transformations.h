@@ -152,6 +152,38 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
   return seeds;
 }
 
+// Up to `count` votes of highest kernel density among `n_probes` of `ids`
+// (evenly strided, so the choice moves with the input), each farther than
+// two kernel sizes from those picked before it.
+template <class ConcurrencyTag, class Logs, class Metric, class Density>
+std::vector<std::size_t> densest_votes(const Logs& logs, const std::vector<std::size_t>& ids, const Metric& metric,
+                                       double sigma2, std::size_t n_probes, std::size_t count, const Density& density_at)
+{
+  std::vector<std::size_t> probes;
+  const std::size_t step = (std::max<std::size_t>)(1, (ids.size() + n_probes - 1) / n_probes);
+  for(std::size_t k = 0; k < ids.size(); k += step)
+    probes.push_back(ids[k]);
+  std::vector<double> density(probes.size(), 0.);
+  std::vector<std::size_t> slots(probes.size());
+  std::iota(slots.begin(), slots.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+    density[k] = density_at(logs[probes[k]]);
+    return true;
+  });
+  std::stable_sort(slots.begin(), slots.end(), [&](std::size_t a, std::size_t b) { return density[a] > density[b]; });
+  std::vector<std::size_t> picked;
+  for(std::size_t k : slots) {
+    if(picked.size() >= count)
+      break;
+    bool covered = false;
+    for(std::size_t q : picked)
+      covered = covered || metric.inverse_aware_distance(logs[q], logs[probes[k]]) < 4. * sigma2;
+    if(!covered)
+      picked.push_back(probes[k]);
+  }
+  return picked;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -170,7 +202,11 @@ Seeds are taken from the most populated cells of a grid of size
 \f$ 2\sigma \f$ over rotation-invariant features of the votes (angle,
 translation along the axis, distance of the axis, log-scale; the length of
 small rotations' translation), so that a small cluster among many noisy votes
-is not missed and moving the input keeps the seeds; each climbs to its mode
+is not missed and moving the input keeps the seeds; further seeds are the
+`number_of_seeds` / 8 votes of highest kernel density among
+5 `number_of_seeds` evenly strided ones, each more than \f$ 2\sigma \f$
+from the previous (the grid's features do not see the direction of an axis,
+so a small cluster can share its cells with many scattered votes); each climbs to its mode
 (on an evenly strided subset of at most 100,000 votes), modes
 closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
 identity are dropped (nearby samples of one part vote for it), and every vote
@@ -276,7 +312,22 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
 
     // seeds from the densest cells of a grid of size 2 sigma over invariant
     // features: random seeds would miss a small cluster among 10^5 noisy votes
-    const std::vector<std::size_t> seeds = internal::densest_cells(logs, climb_ids, metric, 2. * sigma, n_seeds);
+    std::vector<std::size_t> seeds = internal::densest_cells(logs, climb_ids, metric, 2. * sigma, n_seeds);
+    // The grid's features cannot tell votes that differ only in the
+    // direction of their axis, so a small cluster (the similarity between
+    // two copies of different sizes, whose votes the noisy scale spreads)
+    // may share its cells with many scattered votes and get no seed: seeds
+    // also come from the votes of highest kernel density.
+    const std::vector<std::size_t> dense = internal::densest_votes<ConcurrencyTag>(
+        logs, climb_ids, metric, sigma2, 5 * n_seeds, (std::max<std::size_t>)(1, n_seeds / 8),
+        [&](const Log& x) {
+          double density;
+          shift(x, density);
+          return density;
+        });
+    seeds.insert(seeds.end(), dense.begin(), dense.end());
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
     std::vector<Log> modes(seeds.size());
     std::vector<double> densities(seeds.size(), 0.);
     std::vector<std::size_t> slots(seeds.size());
