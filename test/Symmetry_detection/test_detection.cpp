@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 #include <string>
 
@@ -105,6 +106,41 @@ TEST(SampleSurface, CovariantUnderSimilarities)
       ASSERT_GT(t.normal.dot(R * s.normal), 1 - 1e-6);
     }
   }
+}
+
+TEST(SampleSurface, SmallerComponentsAreSampledDenser)
+{
+  // a torus and copies at half and a tenth of its size: per area, the half
+  // copy gets twice the samples, the tenth at most 4 times (not 10)
+  const Mesh torus = sd_test::torus(2., 0.7, 120, 60);
+  const std::size_t faces = torus.number_of_faces();
+  const double scales[] = {1., 0.5, 0.1};
+  std::vector<Eigen::Matrix4d> placements;
+  for(int k = 0; k < 3; ++k)
+    placements.push_back(sd_test::similarity(scales[k], Eigen::Matrix3d::Identity(), Eigen::Vector3d(8. * k, 0, 0)));
+  const SD::Sample_set set = SD::sample_surface(sd_test::copies(torus, placements), SDP::number_of_samples(4000));
+  ASSERT_GT(set.samples.size(), 0.99 * set.drawn); // a torus has no umbilic or flat part
+  double count[3] = {0, 0, 0};
+  for(const SD::Sample& s : set.samples)
+    ++count[s.face / faces];
+  const double weight[3] = {1., 2. * 0.25, 4. * 0.01}, total = weight[0] + weight[1] + weight[2];
+  for(int k = 0; k < 3; ++k) {
+    const double p = weight[k] / total, n = static_cast<double>(set.drawn);
+    EXPECT_NEAR(count[k], p * n, 4. * std::sqrt(n * p * (1 - p))) << "copy " << k;
+  }
+}
+
+TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
+{
+  // two triangles with an edge at the same positions (a soup: no shared
+  // vertex) and one apart
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(1, 1, 0), e(5, 5, 5);
+  const std::vector<std::array<Eigen::Vector3d, 3> > corners = {{a, b, c}, {e, e + b, e + c}, {b, d, c}};
+  const std::vector<std::size_t> component = SD::internal::triangle_components(corners);
+  EXPECT_EQ(component, (std::vector<std::size_t>{0, 1, 0}));
+  const std::vector<double> density = SD::internal::triangle_densities(component, {0.5, 0.02, 0.5});
+  EXPECT_DOUBLE_EQ(density[0], 1.);
+  EXPECT_DOUBLE_EQ(density[1], 4.); // sqrt(1 / 0.02) > 4: capped
 }
 
 TEST(SampleSurface, RealMeshFromCgalDataSet)

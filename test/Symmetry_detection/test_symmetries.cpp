@@ -126,8 +126,7 @@ TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
 {
   // three copies at scales 1, 1.15 and 1.3, randomly turned and placed: the
   // three similarities between them are the most voted, with the right scale
-  // (or its inverse) within 2%. Copies whose sizes differ more are often
-  // missed (a limitation stated in the manual).
+  // (or its inverse) within 2%.
   std::vector<Eigen::Matrix4d> placements = random_placements(44, 3);
   for(int k = 0; k < 3; ++k)
     placements[k].topLeftCorner<3, 3>() *= 1. + 0.15 * k;
@@ -145,6 +144,37 @@ TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
       for(std::size_t k = 0; k < 3 && k < found.size(); ++k)
         seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
       EXPECT_TRUE(seen) << "scale " << w << ", trial " << trial;
+    }
+  }
+}
+
+TEST(DetectSymmetries, CopiesUpToFourTimesApartInSizeAreSimilarities)
+{
+  // three copies of a blob at scales drawn log-uniformly in [0.5, 2] (ratios
+  // up to 4), 8 apart, as is and under a random similarity: the three
+  // similarities between them are the most voted, each with its scale (or
+  // its inverse) within 2%
+  sd_test::Random draw(77), rnd(78);
+  for(int scene_id = 0; scene_id < 2; ++scene_id) {
+    std::vector<Eigen::Matrix4d> placements = random_placements(44 + scene_id, 3);
+    for(Eigen::Matrix4d& P : placements) {
+      P.topLeftCorner<3, 3>() *= std::exp(draw.uniform(std::log(0.5), std::log(2.)));
+      P.topRightCorner<3, 1>() *= 2.;
+    }
+    const Copies_scene scene(41 + scene_id, placements);
+    for(int trial = 0; trial < 2; ++trial) {
+      const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                           : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                                 rnd.in_ball(100. * 12.));
+      const auto found = detect(sd_test::transformed(scene.mesh, F), scene_id);
+      expect_top_results_are(found, scene, F, 0.005);
+      for(const auto& truth : scene.truth) {
+        const double w = std::cbrt(truth.first.topLeftCorner<3, 3>().determinant());
+        bool seen = false;
+        for(std::size_t k = 0; k < 3 && k < found.size(); ++k)
+          seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
+        EXPECT_TRUE(seen) << "scale " << w << ", scene " << scene_id << ", trial " << trial;
+      }
     }
   }
 }

@@ -66,7 +66,7 @@ struct Sample_set
     std::size_t number_of_neighbors = 0;
   };
   Noise noise; ///< the input's noise
-  /// a denser area-uniform sampling of the surface (the support of the jet
+  /// a denser sampling of the surface, drawn like the samples (the support of the jet
   /// fits), kept to measure how well a transformation maps patches onto the surface
   std::vector<Eigen::Vector3d> support;
 };

@@ -9,6 +9,7 @@
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
 
+#include <CGAL/Symmetry_detection/internal/component_density.h>
 #include <CGAL/Symmetry_detection/internal/jet_frames.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -19,6 +20,7 @@
 #include <CGAL/tags.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <numeric>
@@ -67,7 +69,7 @@ void point_set_coordinates(const PointRange& points, const NamedParameters& np, 
 /*!
 \ingroup PkgSymmetryDetectionRef
 
-draws area-uniform samples on the triangle mesh `mesh`, estimates a local
+draws samples on the triangle mesh `mesh`, area-uniform on each connected component, estimates a local
 frame and the principal curvatures at each one, and prunes those whose
 principal directions are unreliable.
 
@@ -75,8 +77,15 @@ principal directions are unreliable.
   (CGAL 5.5's `sample_triangle_mesh()` is not reproducible): the same mesh
   and seed give the same samples on every platform and thread count, and a
   moved or scaled copy of the mesh gives the moved or scaled samples.
+  The density of a connected component (triangles sharing vertex
+  positions, so triangle soups count as connected) of area \f$ A \f$ is
+  raised by \f$ \min(4, \sqrt{A_{max}/A}) \f$, \f$ A_{max} \f$ the largest
+  component's: a copy at half the size of another gets half of its
+  samples rather than a quarter, so that the votes of a similarity between
+  copies of different sizes (up to 4 times) do not starve. Copies of one
+  size, and connected models, are sampled uniformly in area.
 - *Frames and curvatures* come from `CGAL::Monge_via_jet_fitting` on the
-  nearest points of a denser area-uniform sampling of the surface (so that
+  nearest points of a denser sampling of the surface, drawn the same way (so that
   coarse CAD meshes with large triangles are handled like fine ones), with
   the point-count and condition-number checks that CGAL skips under `NDEBUG`.
 - *Noise* is measured first, on at most 256 of the drawn samples: the
@@ -135,6 +144,17 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   // ---- triangles, areas, centroid and invariant scale ----------------------
   struct Triangle { Eigen::Vector3d a, b, c, normal; double area; };
   std::vector<Triangle> triangles;
+  auto triangle_densities = [](const std::vector<Triangle>& all) {
+    std::vector<std::array<Eigen::Vector3d, 3> > corners;
+    std::vector<double> areas;
+    corners.reserve(all.size());
+    areas.reserve(all.size());
+    for(const Triangle& t : all) {
+      corners.push_back({t.a, t.b, t.c});
+      areas.push_back(t.area);
+    }
+    return internal::triangle_densities(internal::triangle_components(corners), areas);
+  };
   for(auto f : faces(mesh)) {
     Eigen::Vector3d p[3];
     int n = 0;
@@ -158,11 +178,14 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     throw std::invalid_argument("sample_surface: the mesh has no face");
 
   Sample_set result;
+  const std::vector<double> density = triangle_densities(triangles);
   std::vector<double> cumulative(triangles.size());
+  double weight = 0;
   for(std::size_t i = 0; i < triangles.size(); ++i) {
     const Triangle& t = triangles[i];
     result.area += t.area;
-    cumulative[i] = result.area;
+    weight += density[i] * t.area;
+    cumulative[i] = weight;
     result.centroid += t.area * (t.a + t.b + t.c) / 3.;
   }
   if(!(result.area > 0) || !std::isfinite(result.area))
@@ -179,10 +202,10 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   if(!(result.scale > 0))
     throw std::invalid_argument("sample_surface: the surface is degenerate (zero extent)");
 
-  // ---- area-uniform sampling with our own seeded generator ------------------
+  // ---- area-uniform sampling of each component, with our own seeded generator
   internal::Random_generator rng(p.seed);
   auto draw = [&](std::size_t& face) {
-    const double x = rng.uniform() * result.area;
+    const double x = rng.uniform() * weight;
     face = std::min<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin(),
                                  triangles.size() - 1);
     const Triangle& t = triangles[face];
