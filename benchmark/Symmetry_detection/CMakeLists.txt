@@ -23,3 +23,8 @@ target_include_directories(benchmark_noise PRIVATE ${CMAKE_SOURCE_DIR}/test/Symm
 add_executable(benchmark_groups benchmark_groups.cpp)
 sd_program(benchmark_groups)
 target_include_directories(benchmark_groups PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
+
+# similarities between copies of different sizes (ratios up to 16)
+add_executable(benchmark_scales benchmark_scales.cpp)
+sd_program(benchmark_scales)
+target_include_directories(benchmark_scales PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
