@@ -38,19 +38,16 @@ inline std::vector<std::size_t> triangle_components(const std::vector<std::array
     return x;
   };
   // corners sorted by position: equal positions are consecutive
-  std::vector<std::pair<std::size_t, int> > ids;
-  ids.reserve(3 * n);
+  struct Corner { std::array<double, 3> position; std::size_t triangle; };
+  std::vector<Corner> sorted;
+  sorted.reserve(3 * n);
   for(std::size_t t = 0; t < n; ++t)
-    for(int k = 0; k < 3; ++k)
-      ids.emplace_back(t, k);
-  auto position = [&](const std::pair<std::size_t, int>& id) -> const Eigen::Vector3d& { return corners[id.first][id.second]; };
-  std::sort(ids.begin(), ids.end(), [&](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) {
-    const Eigen::Vector3d &p = position(a), &q = position(b);
-    return p.x() != q.x() ? p.x() < q.x() : p.y() != q.y() ? p.y() < q.y() : p.z() < q.z();
-  });
-  for(std::size_t k = 1; k < ids.size(); ++k)
-    if(position(ids[k]) == position(ids[k - 1]))
-      parent[find(ids[k].first)] = find(ids[k - 1].first);
+    for(const Eigen::Vector3d& p : corners[t])
+      sorted.push_back({{p.x(), p.y(), p.z()}, t});
+  std::sort(sorted.begin(), sorted.end(), [](const Corner& a, const Corner& b) { return a.position < b.position; });
+  for(std::size_t k = 1; k < sorted.size(); ++k)
+    if(sorted[k].position == sorted[k - 1].position)
+      parent[find(sorted[k].triangle)] = find(sorted[k - 1].triangle);
   std::vector<std::size_t> component(n), number(n, n);
   std::size_t count = 0;
   for(std::size_t t = 0; t < n; ++t) {
