@@ -19,6 +19,7 @@
 
 #include <fstream>
 #include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,19 @@ void expect_top_results_are(const std::vector<SD::Symmetry>& found, const Copies
   }
 }
 
+// The scale of each true similarity (or its inverse) is that of one of the
+// top results, within 2%.
+void expect_top_scales_are(const std::vector<SD::Symmetry>& found, const Copies_scene& scene, const std::string& where)
+{
+  for(const auto& truth : scene.truth) {
+    const double w = std::cbrt(truth.first.topLeftCorner<3, 3>().determinant());
+    bool seen = false;
+    for(std::size_t k = 0; k < scene.truth.size() && k < found.size(); ++k)
+      seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
+    EXPECT_TRUE(seen) << "scale " << w << ", " << where;
+  }
+}
+
 } // namespace
 
 TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
@@ -138,13 +152,7 @@ TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
                                                                rnd.in_ball(100. * 12.));
     const auto found = detect(sd_test::transformed(scene.mesh, F));
     expect_top_results_are(found, scene, F, 0.005);
-    for(const auto& truth : scene.truth) {
-      const double w = std::cbrt(truth.first.topLeftCorner<3, 3>().determinant());
-      bool seen = false;
-      for(std::size_t k = 0; k < 3 && k < found.size(); ++k)
-        seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
-      EXPECT_TRUE(seen) << "scale " << w << ", trial " << trial;
-    }
+    expect_top_scales_are(found, scene, "trial " + std::to_string(trial));
   }
 }
 
@@ -168,13 +176,7 @@ TEST(DetectSymmetries, CopiesUpToFourTimesApartInSizeAreSimilarities)
                                                                  rnd.in_ball(100. * 12.));
       const auto found = detect(sd_test::transformed(scene.mesh, F), scene_id);
       expect_top_results_are(found, scene, F, 0.005);
-      for(const auto& truth : scene.truth) {
-        const double w = std::cbrt(truth.first.topLeftCorner<3, 3>().determinant());
-        bool seen = false;
-        for(std::size_t k = 0; k < 3 && k < found.size(); ++k)
-          seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
-        EXPECT_TRUE(seen) << "scale " << w << ", scene " << scene_id << ", trial " << trial;
-      }
+      expect_top_scales_are(found, scene, "scene " + std::to_string(scene_id) + ", trial " + std::to_string(trial));
     }
   }
 }
