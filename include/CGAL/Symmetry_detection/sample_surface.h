@@ -144,17 +144,8 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   // ---- triangles, areas, centroid and invariant scale ----------------------
   struct Triangle { Eigen::Vector3d a, b, c, normal; double area; };
   std::vector<Triangle> triangles;
-  auto triangle_densities = [](const std::vector<Triangle>& all) {
-    std::vector<std::array<Eigen::Vector3d, 3> > corners;
-    std::vector<double> areas;
-    corners.reserve(all.size());
-    areas.reserve(all.size());
-    for(const Triangle& t : all) {
-      corners.push_back({t.a, t.b, t.c});
-      areas.push_back(t.area);
-    }
-    return internal::triangle_densities(internal::triangle_components(corners), areas);
-  };
+  std::vector<std::array<Eigen::Vector3d, 3> > corners; // of the triangles, for their components
+  std::vector<double> areas;
   for(auto f : faces(mesh)) {
     Eigen::Vector3d p[3];
     int n = 0;
@@ -173,12 +164,14 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     const double twice_area = cross.norm();
     triangles.push_back({p[0], p[1], p[2], twice_area > 0 ? Eigen::Vector3d(cross / twice_area)
                                                           : Eigen::Vector3d::Zero(), 0.5 * twice_area});
+    corners.push_back({p[0], p[1], p[2]});
+    areas.push_back(0.5 * twice_area);
   }
   if(triangles.empty())
     throw std::invalid_argument("sample_surface: the mesh has no face");
 
   Sample_set result;
-  const std::vector<double> density = triangle_densities(triangles);
+  const std::vector<double> density = internal::triangle_densities(internal::triangle_components(corners), areas);
   std::vector<double> cumulative(triangles.size());
   double weight = 0;
   for(std::size_t i = 0; i < triangles.size(); ++i) {
