@@ -4,6 +4,7 @@
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
+#include <CGAL/Symmetry_detection/internal/surface_boundary.h>
 
 #include "scenes.h"
 #include "test_util.h"
@@ -15,6 +16,7 @@
 
 #include <array>
 #include <fstream>
+#include <limits>
 #include <string>
 
 namespace SD = CGAL::Symmetry_detection;
@@ -141,6 +143,23 @@ TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
   const std::vector<double> density = SD::internal::triangle_densities(component, {0.5, 0.02, 0.5});
   EXPECT_DOUBLE_EQ(density[0], 1.);
   EXPECT_DOUBLE_EQ(density[1], 4.); // sqrt(1 / 0.02) > 4: capped
+}
+
+TEST(SurfaceBoundary, EdgesOfOneTriangleOnlyComparedByPosition)
+{
+  // a unit square as a soup of two triangles (the diagonal at the same
+  // positions, no shared vertex): 4 boundary edges of total length 4
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(1, 1, 0);
+  const SD::internal::Surface_boundary square({{a, b, c}, {b, d, c}});
+  EXPECT_EQ(square.size(), 4u);
+  EXPECT_DOUBLE_EQ(square.total_length(), 4.);
+  EXPECT_NEAR(square.distance(Eigen::Vector3d(0.5, 0.5, 0)), 0.5, 1e-12); // the diagonal is inner
+  EXPECT_NEAR(square.distance(Eigen::Vector3d(2, 0.5, 0)), 1., 1e-12);
+  // a closed tetrahedron has none, and no distance to it
+  const Eigen::Vector3d e(0, 0, 1);
+  const SD::internal::Surface_boundary closed({{a, c, b}, {a, b, e}, {b, c, e}, {c, a, e}});
+  EXPECT_EQ(closed.size(), 0u);
+  EXPECT_EQ(closed.distance(a), std::numeric_limits<double>::infinity());
 }
 
 TEST(SampleSurface, RealMeshFromCgalDataSet)

@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
 
 #include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/surface_boundary.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -24,6 +25,7 @@
 #include <boost/tuple/tuple.hpp>
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <map>
 #include <utility>
@@ -102,19 +104,22 @@ public:
         m_mesh.add_face(m_mesh.add_vertex(m_mesh.point(face[0])), m_mesh.add_vertex(m_mesh.point(face[1])),
                         m_mesh.add_vertex(m_mesh.point(face[2])));
     }
+    std::vector<std::array<Eigen::Vector3d, 3> > triangles;
     for(auto f : m_mesh.faces()) {
-      Eigen::Vector3d p[3];
+      std::array<Eigen::Vector3d, 3> p;
       int k = 0;
       for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(f))) {
         const auto& q = m_mesh.point(v);
         p[k++] = Eigen::Vector3d(q.x(), q.y(), q.z());
       }
+      triangles.push_back(p);
       const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
       m_centroids.push_back((p[0] + p[1] + p[2]) / 3.);
       m_areas.push_back(0.5 * cross.norm());
       m_normals.push_back(cross.norm() > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero());
       m_total_area += m_areas.back();
     }
+    m_boundary = Surface_boundary(triangles);
     m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
     m_tree.build();
     m_tree.accelerate_distance_queries();
@@ -132,6 +137,26 @@ public:
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
   double area(std::size_t f) const { return m_areas[f]; }
   double total_area() const { return m_total_area; }
+  const Surface_boundary& boundary() const { return m_boundary; }
+
+  // the second moment of the surface about c, exact on each triangle: that of
+  // its centroid plus sum (v_i - g)(v_i - g)^T / 12 (a coarse mesh's centroids
+  // alone would not show the symmetry of its inertia)
+  Eigen::Matrix3d second_moment(const Eigen::Vector3d& c) const
+  {
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for(auto f : m_mesh.faces()) {
+      const std::size_t i = static_cast<std::size_t>(f);
+      Eigen::Matrix3d spread = (m_centroids[i] - c) * (m_centroids[i] - c).transpose();
+      for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(f))) {
+        const auto& q = m_mesh.point(v);
+        const Eigen::Vector3d d = Eigen::Vector3d(q.x(), q.y(), q.z()) - m_centroids[i];
+        spread += d * d.transpose() / 12.;
+      }
+      M += m_areas[i] * spread;
+    }
+    return M;
+  }
 
   // closest point on the surface and the index of its face
   std::pair<Eigen::Vector3d, std::size_t> closest(const Eigen::Vector3d& p) const
@@ -167,6 +192,7 @@ private:
   Mesh m_mesh;
   Tree m_tree;
   Centroid_search::Tree m_centroid_tree;
+  Surface_boundary m_boundary;
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
   double m_total_area = 0;
@@ -226,6 +252,17 @@ public:
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
   double area(std::size_t f) const { return m_areas[f]; }
   double total_area() const { return m_total_area; }
+  // a point set has no boundary that its points tell
+  const Surface_boundary& boundary() const { return m_boundary; }
+
+  // the second moment of the points' areas about c
+  Eigen::Matrix3d second_moment(const Eigen::Vector3d& c) const
+  {
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for(std::size_t i = 0; i < m_points.size(); ++i)
+      M += m_areas[i] * (m_points[i] - c) * (m_points[i] - c).transpose();
+    return M;
+  }
 
   // the projection of p on the tangent plane of its nearest point (the point
   // itself beyond that point's disk), and that point
@@ -263,6 +300,7 @@ private:
   std::vector<double> m_areas;
   std::vector<std::size_t> m_neighbors; // k per point, m_points.size() where absent
   Search::Tree m_tree;
+  Surface_boundary m_boundary;
   double m_total_area = 0;
 };
 
