@@ -29,8 +29,10 @@ int main(int argc, char** argv)
              "beam.off", "cross.off", "torus_quad.off", "fandisk-box.off", "ellipe0.003.off", "knot.off",
              "knot1.off", "eight.off", "knot2.off", "open_cube.off", "mushroom.off", "handle.off",
              "corner_poly.off", "double-torus-example.off", "triceratops.off", "cow.off", "camel.off", "homer.off",
-             "anchor.off", "rotor.off", "boeing.off", "plane.off", "blade.off", "tetrahedron.off", "pyramid.off",
-             "bunny00.off", "elephant.off", "fandisk.off"};
+             "anchor.off", "rotor.off", "boeing.off", "plane.off", "quad.off", "triangle.off", "corner.off",
+             "corner_with_hole.off", "corner_tris_with_hole.off", "corner_with_sharp_edge.off", "triangular_hole.off",
+             "hedra_open.off", "patch-01.off", "patch-13.off", "holes.off", "blade.off", "tetrahedron.off",
+             "pyramid.off", "bunny00.off", "elephant.off", "fandisk.off"};
   std::printf("%-26s %7s %-32s %-8s %8s %8s %9s %9s\n", "mesh", "faces", "brute force: planes, axes, inv", "found",
               "planes", "axes", "confirmed", "wall ms");
   for(const std::string& file : files) {

@@ -3,6 +3,7 @@
 #define CGAL_SYMMETRY_DETECTION_TEST_SCENES_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Core>
@@ -129,6 +130,28 @@ inline Mesh copies(const Mesh& shape, const std::vector<Eigen::Matrix4d>& placem
   return m;
 }
 
+// A flat-faced L bracket: the L of two legs of length `leg` and thickness
+// `thickness` in the xy plane (symmetric about x = y), extruded over z in
+// [-width/2, width/2]; closed, outward-oriented, triangulated. Its group is
+// C2v: the planes x = y and z = 0, and the 2-fold axis where they meet.
+inline Mesh bracket(double leg, double thickness, double width)
+{
+  const double L[6][2] = {{0, 0}, {leg, 0}, {leg, thickness}, {thickness, thickness}, {thickness, leg}, {0, leg}};
+  Mesh m;
+  std::vector<Mesh::Vertex_index> bottom, top;
+  for(const auto& p : L) {
+    bottom.push_back(m.add_vertex(K::Point_3(p[0], p[1], -width / 2)));
+    top.push_back(m.add_vertex(K::Point_3(p[0], p[1], width / 2)));
+  }
+  m.add_face(top); // counter-clockwise seen from +z
+  m.add_face(std::vector<Mesh::Vertex_index>(bottom.rbegin(), bottom.rend()));
+  for(int i = 0; i < 6; ++i) {
+    const int j = (i + 1) % 6;
+    m.add_face(bottom[i], bottom[j], top[j], top[i]);
+  }
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  return m;
+}
 
 // ---- orbit scenes -----------------------------------------------------------
 

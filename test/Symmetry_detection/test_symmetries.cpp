@@ -12,6 +12,8 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -558,16 +560,13 @@ bool has_rotation(const SD::Symmetry_group& group, const Eigen::Vector3d& d, int
   return false;
 }
 
-} // namespace
-
-TEST_P(PointGroupOfCgalMesh, BruteForceGroupIsFoundAsIsAndUnderASimilarity)
+// The brute force finds what the textbook says `group` holds on `mesh`, and
+// the detector finds that group, each of its planes and axes, and nothing the
+// brute force rejects, on the mesh as is and under a random similarity.
+void expect_brute_force_group_is_found(const Mesh& mesh, const std::string& name, double tolerance)
 {
-  const Cgal_mesh_case c = GetParam();
-  const Mesh mesh = read_cgal_mesh(c.file);
-  ASSERT_FALSE(mesh.is_empty());
-  // the ground truth: the brute force finds what the textbook says the group holds
-  const sd_test::Brute_force_group truth = sd_test::Brute_force_group_finder(mesh, c.tolerance).find();
-  const Group_elements& expected = textbook(c.group);
+  const sd_test::Brute_force_group truth = sd_test::Brute_force_group_finder(mesh, tolerance).find();
+  const Group_elements& expected = textbook(name);
   ASSERT_EQ(truth.planes.size(), expected.planes);
   ASSERT_EQ(truth.inversion, expected.inversion);
   std::map<int, std::size_t> axes;
@@ -585,7 +584,7 @@ TEST_P(PointGroupOfCgalMesh, BruteForceGroupIsFoundAsIsAndUnderASimilarity)
     SD::Detection_statistics stats;
     SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
     const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
-    EXPECT_EQ(group.name, c.group) << "trial " << trial;
+    EXPECT_EQ(group.name, name) << "trial " << trial;
     EXPECT_EQ(group.elements.size() + 1, group.order);
     if(group.order > 1) {
       EXPECT_LT((group.center - (F * truth.center.homogeneous()).head<3>()).norm(), 0.01 * diagonal(moved))
@@ -597,10 +596,20 @@ TEST_P(PointGroupOfCgalMesh, BruteForceGroupIsFoundAsIsAndUnderASimilarity)
       EXPECT_TRUE(has_rotation(group, R * a.first, a.second))
           << a.second << "-fold axis " << a.first.transpose() << ", trial " << trial;
     // and every element claimed maps the input onto itself, by the brute force's check
-    const sd_test::Brute_force_group_finder check(moved, c.tolerance);
+    const sd_test::Brute_force_group_finder check(moved, tolerance);
     for(const SD::Symmetry_group::Element& e : group.elements)
       EXPECT_TRUE(check.holds(e.matrix)) << SD::to_string(found[e.symmetry].kind) << ", trial " << trial;
   }
+}
+
+} // namespace
+
+TEST_P(PointGroupOfCgalMesh, BruteForceGroupIsFoundAsIsAndUnderASimilarity)
+{
+  const Cgal_mesh_case c = GetParam();
+  const Mesh mesh = read_cgal_mesh(c.file);
+  ASSERT_FALSE(mesh.is_empty());
+  expect_brute_force_group_is_found(mesh, c.group, c.tolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -617,6 +626,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Cgal_mesh_case{"triceratops.off", "Cs"}, Cgal_mesh_case{"cow.off", "Cs"},
                       Cgal_mesh_case{"camel.off", "Cs"}, Cgal_mesh_case{"homer.off", "Cs"},
                       Cgal_mesh_case{"anchor.off", "Cs"},
+                      // flat, open and coarse: no sample survives pruning on the first
+                      // three, and only the boundary tells their near-symmetries apart
+                      Cgal_mesh_case{"plane.off", "D4h"}, Cgal_mesh_case{"quad.off", "D4h"},
+                      Cgal_mesh_case{"triangle.off", "C2v"}, Cgal_mesh_case{"corner.off", "C2v"},
+                      Cgal_mesh_case{"corner_with_hole.off", "Cs"}, Cgal_mesh_case{"hedra_open.off", "C2v"},
                       // asymmetric controls: no global symmetry claimed
                       Cgal_mesh_case{"bunny00.off", "C1"}, Cgal_mesh_case{"elephant.off", "C1"},
                       Cgal_mesh_case{"fandisk.off", "C1"}),
@@ -628,6 +642,19 @@ INSTANTIATE_TEST_SUITE_P(
           ch = '_';
       return name;
     });
+
+// A CAD part with flat faces only (no sample survives the flatness pruning),
+// remeshed so that its two halves are tessellated differently, its sharp
+// edges kept: the axes of its inertia give its planes and axis.
+TEST(DetectSymmetries, RemeshedFlatFacedBracketGetsItsPlanesAndAxis)
+{
+  Mesh mesh = sd_test::bracket(3., 0.5, 2.);
+  auto is_sharp = get(CGAL::edge_is_feature, mesh);
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, 60., is_sharp);
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(mesh), 0.2, mesh, CGAL::parameters::edge_is_constrained_map(is_sharp));
+  ASSERT_GT(mesh.number_of_faces(), 1000u);
+  expect_brute_force_group_is_found(mesh, "C2v", 2e-3);
+}
 
 // ---- point groups from ideal generators ------------------------------------
 

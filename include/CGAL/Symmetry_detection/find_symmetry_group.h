@@ -78,45 +78,116 @@ inline Eigen::Matrix4d about_point(const Eigen::Matrix3d& Q, const Eigen::Vector
   return T;
 }
 
-// What the symmetry-group search works with: the surface, a strided subset
-// of its elements to test transformations on, and the detection's tolerance.
+// What the symmetry-group search works with: the surface, strided subsets
+// of its elements and of its boundary edges to test transformations on, and
+// the detection's tolerance.
 template <class Surface>
 struct Group_context
 {
   const Surface& surface;
-  std::vector<std::size_t> probes;
-  double probe_area = 0;
+  std::vector<std::size_t> probes, boundary_probes;
+  double probe_area = 0, boundary_probe_length = 0;
   double tolerance, global_area;
 
-  Group_context(const Surface& s, double tol, double area) : surface(s), tolerance(tol), global_area(area)
+  // `scale`: the input's length scale (`Detection_statistics::scale`)
+  Group_context(const Surface& s, double tol, double area, double scale)
+    : surface(s), tolerance(tol), global_area(area)
   {
     const std::size_t stride = (std::max<std::size_t>)(1, surface.number_of_faces() / 2000);
     for(std::size_t f = 0; f < surface.number_of_faces(); f += stride) {
       probes.push_back(f);
       probe_area += surface.area(f);
     }
+    // The boundary is tested where it is part of the shape (its length times
+    // the scale at least a quarter of the area: a sheet has 1.4 to 1.6, an
+    // open box 0.5), not where it is a few holes in a closed scan (a hole of
+    // a tenth of a sphere's radius: 0.05), which need not be symmetric.
+    const Surface_boundary& boundary = surface.boundary();
+    if(boundary.total_length() * scale < 0.25 * surface.total_area())
+      return;
+    for(std::size_t e = 0; e < boundary.size(); e += (std::max<std::size_t>)(1, boundary.size() / 2000)) {
+      boundary_probes.push_back(e);
+      boundary_probe_length += boundary.length(e);
+    }
   }
 
-  // the fraction of the probes' area that T maps onto the surface
-  double mapped_area_ratio(const Eigen::Matrix4d& T) const
+  // Only a surface with a boundary can map onto itself with its orientation
+  // reversed (a flat sheet turned over: its front onto its back); a closed
+  // one keeps its outside out.
+  bool may_reverse() const { return !boundary_probes.empty(); }
+
+  // the fraction of the probes' area that T maps onto the surface, with the
+  // orientation kept, or reversed (`reverse`)
+  double mapped_area_ratio(const Eigen::Matrix4d& T, bool reverse) const
   {
-    const Eigen::Matrix3d normal_map = Eigen::Matrix3d(T.topLeftCorner<3, 3>()).inverse().transpose();
+    const Eigen::Matrix3d normal_map = normals_under(T, reverse);
     double mapped = 0;
     for(std::size_t f : probes)
       mapped += maps_onto(surface, T, normal_map, f, tolerance) ? surface.area(f) : 0.;
     return probe_area > 0 ? mapped / probe_area : 0.;
   }
 
-  // whether T maps at least `ratio` of the probes' area onto the surface
-  // (stops as soon as it cannot: most candidates of a search fail early)
+  // the larger of the two
+  double mapped_area_ratio(const Eigen::Matrix4d& T) const
+  {
+    const double kept = mapped_area_ratio(T, false);
+    return may_reverse() ? (std::max)(kept, mapped_area_ratio(T, true)) : kept;
+  }
+
+  // Whether T maps at least `ratio` of the probes' area onto the surface
+  // (orientation kept or reversed) and as much of the boundary's length onto
+  // the boundary. Each test stops as soon as it cannot pass: most
+  // candidates of a search fail early.
   bool maps_at_least(const Eigen::Matrix4d& T, double ratio) const
   {
+    return (maps_area_at_least(T, ratio, false) || (may_reverse() && maps_area_at_least(T, ratio, true))) &&
+           maps_boundary_at_least(T, ratio);
+  }
+
+  // the mean distance from the probes mapped by T to the surface, each
+  // capped at the tolerance: which of two transformations that map as much
+  // of the surface is the more precise
+  double mapping_error(const Eigen::Matrix4d& T) const
+  {
+    double sum = 0;
+    for(std::size_t f : probes)
+      sum += (std::min)(tolerance, surface.near_face((T * surface.centroid(f).homogeneous()).template head<3>()).first);
+    return probes.empty() ? tolerance : sum / static_cast<double>(probes.size());
+  }
+
+  // whether the orientation that T maps more of the surface with is the reversed one
+  bool reverses(const Eigen::Matrix4d& T) const
+  {
+    return may_reverse() && mapped_area_ratio(T, true) > mapped_area_ratio(T, false);
+  }
+
+  // how normals map under T: by L^-T, negated when the orientation is reversed
+  Eigen::Matrix3d normals_under(const Eigen::Matrix4d& T, bool reverse) const
+  {
     const Eigen::Matrix3d normal_map = Eigen::Matrix3d(T.topLeftCorner<3, 3>()).inverse().transpose();
+    return reverse ? Eigen::Matrix3d(-normal_map) : normal_map;
+  }
+
+  bool maps_area_at_least(const Eigen::Matrix4d& T, double ratio, bool reverse) const
+  {
+    const Eigen::Matrix3d normal_map = normals_under(T, reverse);
     double missed = 0;
     for(std::size_t f : probes)
       if(!maps_onto(surface, T, normal_map, f, tolerance) && (missed += surface.area(f)) > (1 - ratio) * probe_area)
         return false;
     return probe_area > 0;
+  }
+
+  bool maps_boundary_at_least(const Eigen::Matrix4d& T, double ratio) const
+  {
+    const Surface_boundary& boundary = surface.boundary();
+    double missed = 0;
+    for(std::size_t e : boundary_probes) {
+      const Eigen::Vector3d q = (T * boundary.midpoint(e).homogeneous()).template head<3>();
+      if(boundary.distance(q) > tolerance && (missed += boundary.length(e)) > (1 - ratio) * boundary_probe_length)
+        return false;
+    }
+    return true;
   }
 
   Eigen::Vector3d area_centroid() const
@@ -167,7 +238,7 @@ Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::M
                            const Detection_statistics& statistics)
 {
   const Surface& surface = context.surface;
-  const Eigen::Matrix3d normal_map = Eigen::Matrix3d(T.topLeftCorner<3, 3>()).inverse().transpose();
+  const Eigen::Matrix3d normal_map = context.normals_under(T, context.reverses(T));
   std::vector<std::size_t> all(surface.number_of_faces());
   std::iota(all.begin(), all.end(), std::size_t(0));
   std::vector<char> mapped(all.size(), 0);
@@ -254,11 +325,7 @@ void search_circle(const Group_context<Surface>& context, const Eigen::Vector3d&
 template <class Surface>
 std::vector<Eigen::Matrix3d> principal_candidates(const Group_context<Surface>& context, const Eigen::Vector3d& c)
 {
-  const Surface& surface = context.surface;
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  for(std::size_t f = 0; f < surface.number_of_faces(); ++f)
-    inertia += surface.area(f) * (surface.centroid(f) - c) * (surface.centroid(f) - c).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(context.surface.second_moment(c));
   const Eigen::Vector3d l = eigen.eigenvalues();
   const double equal = 0.02 * l[2];
   std::vector<Eigen::Matrix3d> offered{-Eigen::Matrix3d::Identity()};
@@ -291,20 +358,45 @@ struct Generated_group
   std::vector<Eigen::Matrix3d> generators;
 };
 
+// Q about c refined by a few steps of rigid ICP on (about 200 of) the
+// probes it maps: a principal axis of an unevenly tessellated surface may be
+// a degree off, enough to map less than a true symmetry does. Its linear
+// part (the group is about c).
+template <class Surface>
+Eigen::Matrix3d refined(const Group_context<Surface>& context, const Eigen::Matrix3d& Q, const Eigen::Vector3d& c)
+{
+  const Eigen::Matrix4d T = about_point(Q, c);
+  const Eigen::Matrix3d normal_map = context.normals_under(T, context.reverses(T));
+  std::vector<Eigen::Vector3d> points;
+  const std::size_t stride = (std::max<std::size_t>)(1, context.probes.size() / 200);
+  for(std::size_t k = 0; k < context.probes.size(); k += stride)
+    if(maps_onto(context.surface, T, normal_map, context.probes[k], context.tolerance))
+      points.push_back(context.surface.centroid(context.probes[k]));
+  const Eigen::Matrix4d R = refine(context.surface, T, points, false, 3);
+  return nearest_orthogonal(R.topLeftCorner<3, 3>());
+}
+
 template <class Surface>
 Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Eigen::Matrix3d>& offered,
                                const Eigen::Vector3d& c)
 {
   const std::size_t cap = 240;
   // of candidates that are the same element, the one that maps the most of
-  // the surface stands for them all (a vote's plane may be degrees off)
-  std::vector<double> score(offered.size());
-  for(std::size_t i = 0; i < offered.size(); ++i)
+  // the surface stands for them all (a vote's plane may be degrees off), and
+  // of those that map about as much (within 1%: all of a coarse mesh), the
+  // most precise
+  std::vector<double> score(offered.size()), error(offered.size());
+  for(std::size_t i = 0; i < offered.size(); ++i) {
     score[i] = context.mapped_area_ratio(about_point(offered[i], c));
+    error[i] = context.mapping_error(about_point(offered[i], c));
+  }
+  auto better = [&](std::size_t i, std::size_t j) {
+    return std::abs(score[i] - score[j]) > 0.01 ? score[i] > score[j] : error[i] < error[j];
+  };
   auto best_like = [&](const Eigen::Matrix3d& Q) {
     std::size_t best = offered.size();
     for(std::size_t j = 0; j < offered.size(); ++j)
-      if((offered[j] - Q).norm() < point_group_tolerance && (best == offered.size() || score[j] > score[best]))
+      if((offered[j] - Q).norm() < point_group_tolerance && (best == offered.size() || better(j, best)))
         best = j;
     return best;
   };
@@ -335,7 +427,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
   for(std::size_t e = 1; e < group.elements.size(); ++e) {
     const Eigen::Matrix3d& E = group.elements[e];
     const std::size_t direct = best_like(E), inverse = best_like(E.transpose());
-    if(inverse < offered.size() && (direct == offered.size() || score[inverse] > score[direct]))
+    if(inverse < offered.size() && (direct == offered.size() || better(inverse, direct)))
       group.elements[e] = offered[inverse].transpose();
     else if(direct < offered.size())
       group.elements[e] = offered[direct];
@@ -345,7 +437,8 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
 }
 
 // The group about c from the candidate symmetries that fix c (within the
-// tolerance), in vote order, then the principal candidates.
+// tolerance), in vote order, then the principal candidates (each also
+// refined, when it maps half of the surface).
 template <class Surface>
 Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
                                const std::vector<std::size_t>& candidates, const Eigen::Vector3d& c)
@@ -354,8 +447,11 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
   for(std::size_t k : candidates)
     if(((symmetries[k].matrix * c.homogeneous()).head<3>() - c).norm() <= context.tolerance)
       offered.push_back(nearest_orthogonal(symmetries[k].matrix.topLeftCorner<3, 3>()));
-  for(const Eigen::Matrix3d& Q : principal_candidates(context, c))
+  for(const Eigen::Matrix3d& Q : principal_candidates(context, c)) {
     offered.push_back(Q);
+    if(context.mapped_area_ratio(about_point(Q, c)) >= 0.5) // worth refining
+      offered.push_back(refined(context, Q, c));
+  }
   return generate_group(context, offered, c);
 }
 
@@ -373,7 +469,7 @@ template <class ConcurrencyTag, class Surface>
 Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>& symmetries,
                                    const Detection_statistics& statistics, double global_area)
 {
-  const Group_context<Surface> context(surface, statistics.tolerance, global_area);
+  const Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale);
   Symmetry_group group;
   const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
   // A symmetry of the whole surface fixes its area centroid: the group is
@@ -450,7 +546,19 @@ generate is finite (at most 240 elements; two elements are the same within
 0.1 in Frobenius norm) and every new element of it maps at least
 `global_area_ratio` of the surface onto the surface, within the tolerance
 (`statistics.tolerance`) and with agreeing normals, as the detection's
-regions do. The measured elements then replace their products, and the
+regions do. Where the boundary is part of the shape (edges of one triangle
+only, compared by position; its length times `statistics.scale` at least a
+quarter of the area: a sheet, an open box, not a few holes of a closed
+scan), an element must also map as large a share of the boundary's length
+within the tolerance of the boundary (a flat sheet turned by a few degrees
+maps most of its area, not its boundary), and it may map the surface with
+its normals all reversed instead (a sheet turned over); a composed
+element's region is then taken with the orientation that maps more. The
+inertia tensor is exact on each triangle, and the group is sought even when
+`symmetries` is empty (a flat sheet has no sample). Of the candidates that
+are the same element, the one that maps the most of the surface stands for
+them, and of those that map about as much (within 1%), the one that maps the
+surface's probes closest to it. The measured elements then replace their products, and the
 group is made exact near them by averaging over it (Grove, Karcher and
 Ruh's correction of an approximate representation), so the errors of the
 measured elements average out. Compositions recover the elements whose votes were weak or
@@ -483,7 +591,8 @@ found.
 \cgalParam{`parameters::global_area_ratio`, smallest region of an element of the group\, over the total area, `double`, 0.85}
 \cgalNamedParamsEnd
 
-\returns the group; its elements index `symmetries`.
+\returns the group; its elements index `symmetries`; `C1` with no element
+after a cancelled detection (empty `symmetries`, no tolerance).
 \throws std::invalid_argument if `statistics` has no tolerance while there are symmetries.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh,
@@ -496,8 +605,8 @@ Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry
                                    const Detection_statistics& statistics,
                                    const NamedParameters& np = CGAL::parameters::default_values())
 {
-  if(symmetries.empty())
-    return Symmetry_group();
+  if(symmetries.empty() && !(statistics.tolerance > 0))
+    return Symmetry_group(); // a cancelled detection
   const double global_area = internal::global_area_ratio(statistics, np);
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
@@ -526,8 +635,8 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class N
 Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetry>& symmetries,
                                    const Detection_statistics& statistics, const NamedParameters& np)
 {
-  if(symmetries.empty())
-    return Symmetry_group();
+  if(symmetries.empty() && !(statistics.tolerance > 0))
+    return Symmetry_group(); // a cancelled detection
   const double global_area = internal::global_area_ratio(statistics, np);
   std::vector<Eigen::Vector3d> positions, normals;
   internal::point_set_coordinates(points, np, positions, normals);
