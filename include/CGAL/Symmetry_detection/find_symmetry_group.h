@@ -135,13 +135,15 @@ struct Group_context
   }
 
   // Whether T maps at least `ratio` of the probes' area onto the surface
-  // (orientation kept or reversed) and as much of the boundary's length onto
-  // the boundary. Each test stops as soon as it cannot pass: most
-  // candidates of a search fail early.
+  // (orientation kept or reversed) and half of the boundary's length onto
+  // the boundary: a near-symmetry of a sheet maps almost none of it, while
+  // a true symmetry of a real part may map less than the area (the blade of
+  // CGAL's data set: 60%, its rim being tessellated unevenly). Each test
+  // stops as soon as it cannot pass: most candidates of a search fail early.
   bool maps_at_least(const Eigen::Matrix4d& T, double ratio) const
   {
     return (maps_area_at_least(T, ratio, false) || (may_reverse() && maps_area_at_least(T, ratio, true))) &&
-           maps_boundary_at_least(T, ratio);
+           maps_boundary_at_least(T, 0.5);
   }
 
   // the mean distance from the probes mapped by T to the surface, each
@@ -549,9 +551,9 @@ generate is finite (at most 240 elements; two elements are the same within
 regions do. Where the boundary is part of the shape (edges of one triangle
 only, compared by position; its length times `statistics.scale` at least a
 quarter of the area: a sheet, an open box, not a few holes of a closed
-scan), an element must also map as large a share of the boundary's length
-within the tolerance of the boundary (a flat sheet turned by a few degrees
-maps most of its area, not its boundary), and it may map the surface with
+scan), an element must also map half of the boundary's length within the
+tolerance of the boundary (a flat sheet turned by a few degrees maps most of
+its area, not its boundary), and it may map the surface with
 its normals all reversed instead (a sheet turned over); a composed
 element's region is then taken with the orientation that maps more. The
 inertia tensor is exact on each triangle, and the group is sought even when
