@@ -4,7 +4,7 @@
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
-#include <CGAL/Symmetry_detection/internal/surface_boundary.h>
+#include <CGAL/Symmetry_detection/extract_symmetry.h>
 
 #include "scenes.h"
 #include "test_util.h"
@@ -147,19 +147,43 @@ TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
 
 TEST(SurfaceBoundary, EdgesOfOneTriangleOnlyComparedByPosition)
 {
-  // a unit square as a soup of two triangles (the diagonal at the same
-  // positions, no shared vertex): 4 boundary edges of total length 4
-  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(1, 1, 0);
-  const SD::internal::Surface_boundary square({{a, b, c}, {b, d, c}});
+  typedef SD::internal::Surface_index::Mesh Index_mesh;
+  typedef SD::internal::Surface_index::Kernel::Point_3 P;
+  // a soup: every triangle has vertices of its own
+  auto soup = [](const std::vector<std::array<P, 3> >& triangles) {
+    Index_mesh m;
+    for(const auto& t : triangles)
+      m.add_face(m.add_vertex(t[0]), m.add_vertex(t[1]), m.add_vertex(t[2]));
+    return m;
+  };
+  // a unit square as two triangles whose diagonal is at the same positions:
+  // 4 boundary edges of total length 4
+  const P a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(1, 1, 0), e(0, 0, 1);
+  const SD::internal::Surface_boundary square(soup({{a, b, c}, {b, d, c}}));
   EXPECT_EQ(square.size(), 4u);
   EXPECT_DOUBLE_EQ(square.total_length(), 4.);
   EXPECT_NEAR(square.distance(Eigen::Vector3d(0.5, 0.5, 0)), 0.5, 1e-12); // the diagonal is inner
   EXPECT_NEAR(square.distance(Eigen::Vector3d(2, 0.5, 0)), 1., 1e-12);
-  // a closed tetrahedron has none, and no distance to it
-  const Eigen::Vector3d e(0, 0, 1);
-  const SD::internal::Surface_boundary closed({{a, c, b}, {a, b, e}, {b, c, e}, {c, a, e}});
-  EXPECT_EQ(closed.size(), 0u);
-  EXPECT_EQ(closed.distance(a), std::numeric_limits<double>::infinity());
+  // a closed tetrahedron has none, as a soup and connected, and no distance to it
+  const std::vector<std::array<P, 3> > tetrahedron{{a, c, b}, {a, b, e}, {b, c, e}, {c, a, e}};
+  EXPECT_EQ(SD::internal::Surface_boundary(soup(tetrahedron)).size(), 0u);
+  Index_mesh closed;
+  const auto va = closed.add_vertex(a), vb = closed.add_vertex(b), vc = closed.add_vertex(c), ve = closed.add_vertex(e);
+  closed.add_face(va, vc, vb);
+  closed.add_face(va, vb, ve);
+  closed.add_face(vb, vc, ve);
+  closed.add_face(vc, va, ve);
+  const SD::internal::Surface_boundary none(closed);
+  EXPECT_EQ(none.size(), 0u);
+  EXPECT_EQ(none.distance(Eigen::Vector3d(0, 0, 0)), std::numeric_limits<double>::infinity());
+  // a triangle split off a connected pair (as Surface_index does where a mesh
+  // is not manifold) shares its positions: only the outer edges remain
+  Index_mesh split;
+  const auto sa = split.add_vertex(a), sb = split.add_vertex(b), sc = split.add_vertex(c), sd = split.add_vertex(d);
+  split.add_face(sa, sb, sc);
+  split.add_face(sb, sd, sc);
+  split.add_face(split.add_vertex(c), split.add_vertex(b), split.add_vertex(e));
+  EXPECT_EQ(SD::internal::Surface_boundary(split).size(), 4u + 2u); // the square's 4, the extra triangle's 2 others
 }
 
 TEST(SampleSurface, RealMeshFromCgalDataSet)

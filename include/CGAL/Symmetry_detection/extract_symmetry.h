@@ -25,7 +25,6 @@
 #include <boost/tuple/tuple.hpp>
 
 #include <algorithm>
-#include <array>
 #include <deque>
 #include <map>
 #include <utility>
@@ -104,22 +103,20 @@ public:
         m_mesh.add_face(m_mesh.add_vertex(m_mesh.point(face[0])), m_mesh.add_vertex(m_mesh.point(face[1])),
                         m_mesh.add_vertex(m_mesh.point(face[2])));
     }
-    std::vector<std::array<Eigen::Vector3d, 3> > triangles;
     for(auto f : m_mesh.faces()) {
-      std::array<Eigen::Vector3d, 3> p;
+      Eigen::Vector3d p[3];
       int k = 0;
       for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(f))) {
         const auto& q = m_mesh.point(v);
         p[k++] = Eigen::Vector3d(q.x(), q.y(), q.z());
       }
-      triangles.push_back(p);
       const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
       m_centroids.push_back((p[0] + p[1] + p[2]) / 3.);
       m_areas.push_back(0.5 * cross.norm());
       m_normals.push_back(cross.norm() > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero());
       m_total_area += m_areas.back();
     }
-    m_boundary = Surface_boundary(triangles);
+    m_boundary = Surface_boundary(m_mesh);
     m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
     m_tree.build();
     m_tree.accelerate_distance_queries();

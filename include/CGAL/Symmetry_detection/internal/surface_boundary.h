@@ -12,7 +12,8 @@
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <array>
+#include <cstddef>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -35,31 +36,45 @@ public:
 
   Surface_boundary() = default;
 
-  explicit Surface_boundary(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles)
+  // `mesh`: a `CGAL::Surface_mesh` of triangles, without removed elements.
+  // Only its border edges can be on the boundary: each is kept unless
+  // another border edge, or an inner edge (two triangles), has its ends at
+  // the same positions. Nothing but the border edges is stored.
+  template <class Mesh>
+  explicit Surface_boundary(const Mesh& mesh)
   {
-    // an edge as the lexicographically ordered coordinates of its ends
-    typedef std::array<double, 6> Edge;
-    std::vector<Edge> edges;
-    edges.reserve(3 * triangles.size());
-    for(const auto& t : triangles)
-      for(int k = 0; k < 3; ++k) {
-        const Eigen::Vector3d& a = t[k];
-        const Eigen::Vector3d& b = t[(k + 1) % 3];
-        const bool a_first = std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-        const Eigen::Vector3d& p = a_first ? a : b;
-        const Eigen::Vector3d& q = a_first ? b : a;
-        edges.push_back({p.x(), p.y(), p.z(), q.x(), q.y(), q.z()});
+    const std::vector<std::size_t> id = position_ids(mesh);
+    typedef std::pair<std::size_t, std::size_t> Key;
+    auto key = [&](typename Mesh::Halfedge_index h) {
+      const std::size_t a = id[mesh.source(h)], b = id[mesh.target(h)];
+      return Key((std::min)(a, b), (std::max)(a, b));
+    };
+    std::vector<std::pair<Key, typename Mesh::Halfedge_index> > border;
+    for(auto h : mesh.halfedges())
+      if(mesh.is_border(h) && !mesh.is_border(mesh.opposite(h)))
+        border.emplace_back(key(h), h);
+    std::sort(border.begin(), border.end());
+    // triangles at each border edge's positions: 1 per border edge, 2 per inner edge
+    std::vector<std::size_t> triangles(border.size(), 0);
+    auto find = [&](const Key& k) {
+      return std::lower_bound(border.begin(), border.end(), k,
+                              [](const auto& entry, const Key& x) { return entry.first < x; }) - border.begin();
+    };
+    for(std::size_t i = 0; i < border.size(); ++i) // counted on the first of each run of equal keys
+      ++triangles[static_cast<std::size_t>(find(border[i].first))];
+    if(!border.empty())
+      for(auto e : mesh.edges()) {
+        const auto h = mesh.halfedge(e);
+        if(mesh.is_border(h) || mesh.is_border(mesh.opposite(h)))
+          continue;
+        const std::size_t i = static_cast<std::size_t>(find(key(h)));
+        if(i < border.size() && border[i].first == key(h))
+          triangles[i] += 2;
       }
-    std::sort(edges.begin(), edges.end());
-    for(std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i;
-      while(j < edges.size() && edges[j] == edges[i])
-        ++j;
-      const Edge& e = edges[i];
-      const Kernel::Point_3 p(e[0], e[1], e[2]), q(e[3], e[4], e[5]);
-      if(j - i == 1 && p != q)
-        m_segments.emplace_back(p, q);
-      i = j;
+    for(std::size_t i = 0; i < border.size(); ++i) {
+      const Key& k = border[i].first;
+      if(k.first != k.second && triangles[i] == 1) // alone: the rest of a run has 0
+        m_segments.emplace_back(mesh.point(mesh.source(border[i].second)), mesh.point(mesh.target(border[i].second)));
     }
     for(const Kernel::Segment_3& s : m_segments)
       m_length += std::sqrt(s.squared_length());
@@ -86,6 +101,22 @@ public:
   }
 
 private:
+  // for each vertex, the smallest index of a vertex at the same position
+  template <class Mesh>
+  static std::vector<std::size_t> position_ids(const Mesh& mesh)
+  {
+    std::vector<std::size_t> order(mesh.number_of_vertices()), id(order.size());
+    for(std::size_t v = 0; v < order.size(); ++v)
+      order[v] = v;
+    auto point = [&](std::size_t v) { return mesh.point(typename Mesh::Vertex_index(static_cast<typename Mesh::size_type>(v))); };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return point(a) < point(b) || (point(a) == point(b) && a < b);
+    });
+    for(std::size_t k = 0; k < order.size(); ++k)
+      id[order[k]] = k > 0 && point(order[k]) == point(order[k - 1]) ? id[order[k - 1]] : order[k];
+    return id;
+  }
+
   typedef std::vector<Kernel::Segment_3>::const_iterator Iterator;
   typedef CGAL::AABB_segment_primitive<Kernel, Iterator> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
