@@ -147,6 +147,25 @@ inline Scene ring_scene(unsigned seed, int n)
   return copies_scene(blob(seed + 1), powers(screw(axis, c, 2 * M_PI / n, 0), n, base));
 }
 
+// A necklace (the paper's Sec. 5.3 scene): n copies of one link, an
+// anisotropically stretched blob (no near-symmetry of its own), 2.6 apart on
+// a wavy circle and each turned at random: n (n - 1) / 2 distinct partial
+// symmetries, one per pair of links.
+inline Scene necklace_scene(unsigned seed, int n)
+{
+  Random rnd(seed);
+  Eigen::Matrix4d stretch = Eigen::Matrix4d::Identity();
+  stretch(0, 0) = 1.6;
+  stretch(2, 2) = 0.65;
+  const double R = n * 2.6 / (2 * M_PI);
+  std::vector<Eigen::Matrix4d> placements;
+  for(int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    placements.push_back(rigid(rnd.rotation(), Eigen::Vector3d(R * std::cos(a), R * std::sin(a), 0.3 * std::sin(3 * a))));
+  }
+  return copies_scene(transformed(blob(seed - 4, 48, 24), stretch), placements);
+}
+
 // a blob and its mirror image through a random plane (one reflection)
 inline Scene mirror_scene(unsigned seed)
 {

@@ -266,6 +266,29 @@ TEST(DetectSymmetries, RingOfEightCopiesGivesTheFourRotations)
   }
 }
 
+TEST(DetectSymmetries, NecklaceOfThirtyTwoLinksListsItsPairsUnderASimilarity)
+{
+  // 496 distinct symmetries, about 7 true votes each among 300,000: the
+  // voted ones span the links, their products through the shared links give
+  // the rest (no fixed number of modes)
+  const sd_test::Scene clean = sd_test::necklace_scene(7, 32);
+  ASSERT_EQ(clean.truth.size(), 496u);
+  sd_test::Random rnd(9);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(30., rnd.rotation(), rnd.in_ball(100.));
+    const sd_test::Scene scene = clean.transformed_by(F);
+    const std::vector<SD::Symmetry> found = detect(scene.mesh, 1);
+    const sd_test::Score score = sd_test::score(matrices_of(found), scene);
+    EXPECT_GE(score.recall(), 0.8) << "trial " << trial << ": " << score.found << " of " << score.truths;
+    EXPECT_GE(score.precision(), 0.95) << "trial " << trial;
+    std::size_t composed = 0;
+    for(const SD::Symmetry& s : found)
+      composed += s.composed ? 1 : 0;
+    EXPECT_GT(composed, found.size() / 2) << "trial " << trial;
+  }
+}
+
 // Fraction of the vertices of m that T maps within 1e-3 of the diagonal of
 // the surface: a brute-force check of a symmetry, independent of the package.
 double fraction_mapped(const Mesh& m, const Eigen::Matrix4d& T)

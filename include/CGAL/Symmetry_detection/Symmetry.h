@@ -79,8 +79,8 @@ struct Symmetry
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();
   bool has_axis = false;  ///< whether the axis fields apply
   bool has_plane = false; ///< whether the plane fields apply
-  /// whether `find_symmetry_group()` added it (a product of other symmetries, or a principal axis of
-  /// the inertia), not the votes
+  /// whether a product of other symmetries (`detect_symmetries()`, through the parts they share;
+  /// `find_symmetry_group()`, also from a principal axis of the inertia) found it, not the votes
   bool composed = false;
 };
 

@@ -10,12 +10,15 @@
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
+#include <CGAL/Symmetry_detection/internal/compose_symmetries.h>
+#include <CGAL/Symmetry_detection/internal/extraction_context.h>
 
 #include <CGAL/for_each.h>
 
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <vector>
 
@@ -140,39 +143,25 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
 
   // ---- extraction ----------------------------------------------------------
   const auto surface = make_surface(samples);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for(const Eigen::Vector3d& p : samples.support) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  stats.bbox_diagonal = (hi - lo).norm();
+  const Extraction_context<std::decay_t<decltype(surface)> > context(
+      surface, samples.support, extraction_tolerance(samples), samples.scale, minimum_area, cloud.mirror);
+  const double tolerance = stats.tolerance = context.tolerance;
+  stats.bbox_diagonal = context.diagonal;
   const Sim3_log_map<> lie;
   // about 4000 faces (points), evenly strided, to tell how much of the surface a transformation maps
   std::vector<std::size_t> probes_faces;
   for(std::size_t f = 0; f < surface.number_of_faces(); f += (std::max<std::size_t>)(1, surface.number_of_faces() / 4000))
     probes_faces.push_back(f);
   const Eigen::Matrix4d N = cloud.normalization, N_inv = N.inverse();
-  const double tolerance = stats.tolerance = extraction_tolerance(samples);
-  // points to compare two transformations on (a strided subset of the support)
-  std::vector<Eigen::Vector3d> probes;
-  for(std::size_t k = 0; k < samples.support.size(); k += (std::max<std::size_t>)(1, samples.support.size() / 200))
-    probes.push_back(samples.support[k]);
-  auto same = [&](const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
-    double d = 0, d_inv = 0;
-    const Eigen::Matrix4d b_inv = b.inverse();
-    for(const Eigen::Vector3d& p : probes) {
-      d += ((a - b) * p.homogeneous()).head<3>().norm();
-      d_inv += ((a - b_inv) * p.homogeneous()).head<3>().norm();
-    }
-    return (std::min)(d, d_inv) / probes.size() < 2. * tolerance;
+  auto transformation_of = [&](const Cluster& cluster) {
+    const Eigen::Matrix4d A = lie.exp(cluster.center);
+    return Eigen::Matrix4d(N_inv * (cluster.mirrored ? Eigen::Matrix4d(N * cloud.mirror * N_inv * A) : A) * N);
   };
 
-  // each mode is extracted independently (in parallel, in chunks between
-  // progress reports); duplicates are then merged in mode order
+  // A mode: its region grown from the faces of its votes' sources (targets
+  // for votes of T^-1), T refined on it and the region regrown, twice.
   auto extract = [&](const Cluster& cluster, Symmetry& s) {
-    const Eigen::Matrix4d A = lie.exp(cluster.center);
-    Eigen::Matrix4d T = N_inv * (cluster.mirrored ? Eigen::Matrix4d(N * cloud.mirror * N_inv * A) : A) * N;
-    // seeds: the faces of the votes' sources (targets for votes of T^-1)
+    Eigen::Matrix4d T = transformation_of(cluster);
     std::vector<std::size_t> seeds;
     for(std::size_t id : cluster.members) {
       const Transformation& t = cloud.transformations[id];
@@ -180,98 +169,95 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
       seeds.push_back(samples.samples[forward ? t.source : t.target].face);
     }
     std::vector<std::size_t> region = grow_region(surface, T, seeds, 3. * tolerance);
+    // a mode of scattered votes maps almost nothing even within 3 tolerances:
+    // it is rejected before any refinement
+    if(area_of(surface, region) < 0.25 * minimum_area * surface.total_area())
+      return false;
     for(int round = 0; round < 2 && region.size() >= 4; ++round) {
-      T = refine(surface, T, region_points(surface, region), !rigid_only, 5);
+      T = refine(surface, T, subset(region_points(surface, region), 500), !rigid_only, 5);
       region = grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
     // corrections of slides the votes and the refinement leave in (gears)
     drop_axial_slide(surface, T, region, seeds, tolerance, samples.scale);
     fix_weak_slide(surface, T, region, seeds, probes_faces, tolerance, !rigid_only);
-    // refinement may pull a weak mode to the identity, which holds everywhere
-    // and is no symmetry: it must move its region by a tenth of the scale
-    const std::vector<Eigen::Vector3d> points = region_points(surface, region);
-    {
-      double moved = 0;
-      for(const Eigen::Vector3d& p : points)
-        moved += ((T * p.homogeneous()).head<3>() - p).norm();
-      if(points.empty() || moved < 0.1 * samples.scale * static_cast<double>(points.size()))
-        return false;
-    }
-    s.matrix = T;
     s.votes = cluster.members.size();
-    s.region_faces = region;
-    s.region_area = area_of(surface, region);
-    s.area_rel = s.region_area / surface.total_area();
-    // the smaller of the region and its image must be a region: a similarity
-    // that shrinks a region onto a spot fits it trivially
-    const double w2 = std::pow(std::abs(T.topLeftCorner<3, 3>().determinant()), 2. / 3.);
-    if(s.area_rel * (std::min)(1., w2) < minimum_area)
-      return false;
-    const std::vector<double> errors = distances(surface, T, points);
-    double sum = 0;
-    std::size_t close = 0;
-    for(double e : errors) {
-      sum += e * e;
-      close += e <= 0.5 * tolerance ? 1 : 0;
-    }
-    s.rms_error = errors.empty() ? 0. : std::sqrt(sum / errors.size());
-    // An accidental partial symmetry (two parts that happen to cross within
-    // the tolerance) spreads its errors over the band: RMS about half of it,
-    // and only 45-77% of the region within half of it. A true one, even
-    // under noise of a third of the band, keeps 80% there.
-    if(s.rms_error > 0.3 * tolerance && close < 0.8 * errors.size())
-      return false;
-    s.rms_error_rel = stats.bbox_diagonal > 0 ? s.rms_error / stats.bbox_diagonal : 0.;
-    classify(s, samples.scale);
-    const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
-    s.log = lie.log(improper ? Eigen::Matrix4d(cloud.mirror * T) : T);
+    return context.measure(T, region, s);
+  };
+  // a duplicate (the same transformation or its inverse) adds its votes to
+  // the one found first; the better extraction (larger region) stays
+  std::vector<Symmetry> found;
+  auto merge = [&](Symmetry&& s) {
+    for(Symmetry& k : found)
+      if(context.same(k.matrix, s.matrix)) {
+        const std::size_t votes = k.votes + s.votes;
+        if(s.region_area > k.region_area)
+          k = std::move(s);
+        k.votes = votes;
+        k.composed = false;
+        return false;
+      }
+    found.push_back(std::move(s));
     return true;
   };
-  const std::size_t n_modes = (std::min)(clusters.size(), maximum);
-  std::vector<Symmetry> candidates(n_modes);
-  std::vector<char> kept(n_modes, 0);
-  const std::size_t chunk = 8;
+
+  // No fixed number of modes: they are taken by votes in chunks of 8
+  // (extracted in parallel, merged in mode order), the 30 most-voted ones and
+  // then as long as one of the last 8 chunks found a new map of whole copies
+  // of a part onto others (voted or composed: many copies have many
+  // symmetries, each with few votes), skipping modes that a found symmetry
+  // already explains (they add their votes to it); after each chunk, the
+  // products of the found maps of copies through the copies they share are
+  // added (`add_compositions()`).
+  const std::size_t chunk = 8, patience = 8, leading = 30;
+  Shared_parts parts;
+  // Under noise that sets the tolerance, a true symmetry's error is the
+  // noise floor, the lowest among the extracted modes, and an accidental
+  // one's is at least 1.5 times it (measured on copies under 0.5 to 2 mean
+  // edges of noise: 1.5 to 1.7 times)
+  const bool noisy = noise_sets_tolerance(samples);
+  double floor = std::numeric_limits<double>::infinity();
   bool cancelled = false;
-  for(std::size_t begin = 0; begin < n_modes && !cancelled; begin += chunk) {
-    if(!progress(0.7 + 0.3 * begin / n_modes)) {
+  std::size_t next = 0, idle = patience;
+  while(next < clusters.size() && (next < leading || idle < patience) && found.size() < maximum) {
+    if(!progress(0.7 + 0.3 * next / clusters.size())) {
       cancelled = true;
       break;
     }
-    std::vector<std::size_t> slots;
-    for(std::size_t c = begin; c < (std::min)(n_modes, begin + chunk); ++c)
-      slots.push_back(c);
-    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t c) {
-      kept[c] = extract(clusters[c], candidates[c]) ? 1 : 0;
+    std::vector<std::size_t> modes;
+    for(; next < clusters.size() && modes.size() < chunk; ++next) {
+      bool explained = false;
+      const Eigen::Matrix4d T = transformation_of(clusters[next]);
+      for(std::size_t k = 0; k < parts.points.size() && !explained; ++k)
+        if(parts.same(context, found, k, T)) {
+          explained = true;
+          found[k].votes += clusters[next].members.size();
+          found[k].composed = false;
+        }
+      if(!explained)
+        modes.push_back(next);
+    }
+    std::vector<Symmetry> candidates(modes.size());
+    std::vector<char> kept(modes.size(), 0);
+    std::vector<std::size_t> slots(modes.size());
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      kept[k] = extract(clusters[modes[k]], candidates[k]) ? 1 : 0;
       return true;
     });
+    for(std::size_t k = 0; k < modes.size(); ++k)
+      if(kept[k])
+        floor = (std::min)(floor, candidates[k].rms_error);
+    for(std::size_t k = 0; k < modes.size(); ++k)
+      if(kept[k] && !(noisy && candidates[k].rms_error > 1.4 * floor))
+        merge(std::move(candidates[k]));
+    idle = add_compositions<ConcurrencyTag>(context, found, parts, maximum, !rigid_only) ? 0 : idle + 1;
   }
-  // Under noise that sets the tolerance, a true symmetry's error is the
-  // noise floor, the lowest among the candidates, and an accidental one's is
-  // at least 1.5 times it (measured on copies under 0.5 to 2 mean edges of
-  // noise: 1.5 to 1.7 times)
-  double floor = std::numeric_limits<double>::infinity();
-  for(std::size_t c = 0; c < n_modes; ++c)
-    if(kept[c])
-      floor = (std::min)(floor, candidates[c].rms_error);
-  const bool noisy = noise_sets_tolerance(samples);
-  std::vector<Symmetry> found;
-  for(std::size_t c = 0; c < n_modes && !cancelled; ++c) {
-    if(!kept[c] || (noisy && candidates[c].rms_error > 1.4 * floor))
-      continue;
-    // a duplicate adds its votes; the better extraction (larger region) stays
-    bool duplicate = false;
-    for(Symmetry& k : found)
-      if(same(k.matrix, candidates[c].matrix)) {
-        duplicate = true;
-        const std::size_t votes = k.votes + candidates[c].votes;
-        if(candidates[c].region_area > k.region_area)
-          k = std::move(candidates[c]);
-        k.votes = votes;
-        break;
-      }
-    if(!duplicate)
-      found.push_back(std::move(candidates[c]));
-  }
+  // the floor may have dropped since a symmetry was kept
+  if(noisy)
+    found.erase(std::remove_if(found.begin(), found.end(), [&](const Symmetry& s) { return s.rms_error > 1.4 * floor; }),
+                found.end());
+  if(cancelled)
+    found.clear();
   std::stable_sort(found.begin(), found.end(), [](const Symmetry& a, const Symmetry& b) { return a.votes > b.votes; });
   stats.timings_ms[3] = ms(t3, Clock::now());
   progress(1.);
@@ -292,12 +278,20 @@ detects the partial, local and global symmetries of the triangle mesh `mesh`
 and writes them, as `Symmetry` objects sorted by votes, to `out`.
 
 Chains `sample_surface()`, `pair_samples()` and `cluster_transformations()`,
-then extracts each of the most-voted modes: the symmetric region is grown
+then extracts the modes by decreasing votes, in chunks of 8: the 30
+most-voted ones, and further ones as long as one of the last 8 chunks found
+a new map of whole connected components onto others (copies of a part), or
+until `maximum_number_of_symmetries` are found; a mode that a found symmetry
+already is (on that symmetry's region, for a map of copies) adds its votes
+to it and is not extracted, and a mode that maps less than a quarter
+of `minimum_area_ratio` from its votes' faces within 3 tolerances is
+rejected before any refinement. For each
+extracted mode, the symmetric region is grown
 over the faces from those of the mode's votes (faces whose centroid the
 transformation maps within the tolerance onto the surface, with
 agreeing normals; the tolerance is 1% of the input's scale and 3 times its
 noise level, `Sample_set::Noise::level`, added in quadrature, and the normals
-of a noisy mesh are averaged over the connected faces within 10 noise levels), the transformation is refined on it (ICP, keeping a
+of a noisy mesh are averaged over the connected faces within 10 noise levels), the transformation is refined on it (ICP on about 500 of its faces, keeping a
 reflection a reflection) and the region regrown; a screw (glide reflection)
 whose rotation (reflection) alone holds on a region at least as large becomes
 that rotation (reflection), since refinement cannot fix a slide that only
@@ -311,7 +305,16 @@ for much of the tolerance (3 noise levels above half of 1% of the scale), those 
 candidates (a true symmetry's error is then the noise floor; accidental
 ones measured 1.5 to 1.7 times it); and duplicates (the same transformation or its
 inverse, found twice) merged: their votes add up, and the extraction with the
-larger region is kept. Every threshold is relative to the input's
+larger region is kept. After each chunk, the found maps of copies compose
+through the copies they share: when most of a side (region or image) of one
+lies in a side of another, their product maps the other side of the first;
+it is grown, refined (3 ICP steps on about 250 points) and measured by the
+same tests, and kept, with no votes and `Symmetry::composed` set, if it maps
+whole copies and is not a found one on that one's region; round after round
+until nothing new holds. So the \f$ n(n-1)/2 \f$ symmetries of \f$ n \f$ copies of a part,
+too many for each to get votes of its own, follow from those that span the
+copies. A symmetry whose region and image lie in those of a larger one (an
+accidental partial similarity between two copies) is no factor. Every threshold is relative to the input's
 invariant scale, so moving, rotating or scaling the input gives the same
 symmetries, conjugated.
 
@@ -327,7 +330,7 @@ symmetries, conjugated.
 \cgalNamedParamsBegin
 \cgalParam{`callback`, progress in [0\, 1]; returning `false` cancels (an empty result), `std::function<bool(double)>`, none}
 \cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
-\cgalParam{`parameters::maximum_number_of_symmetries`, modes extracted, `std::size_t`, 30}
+\cgalParam{`parameters::maximum_number_of_symmetries`, most symmetries reported\, voted and composed, `std::size_t`, 1000}
 \cgalNamedParamsEnd
 \param statistics if not null, receives what was measured
 

@@ -369,6 +369,16 @@ std::vector<Eigen::Vector3d> region_points(const Surface& surface, const std::ve
   return points;
 }
 
+// at most about n of the points, evenly strided (refinement converges on a
+// few hundred as well as on all of them, at a fraction of the cost)
+inline std::vector<Eigen::Vector3d> subset(const std::vector<Eigen::Vector3d>& points, std::size_t n)
+{
+  std::vector<Eigen::Vector3d> out;
+  for(std::size_t k = 0; k < points.size(); k += (std::max<std::size_t>)(1, points.size() / n))
+    out.push_back(points[k]);
+  return out;
+}
+
 // The linearised alignment of T p (p among `points`, after `reflection` for
 // orientation-reversing T) to the surface: Gauss-Newton normal equations
 // H x = -g in x = (rotation * L, translation, log-scale * L) about the

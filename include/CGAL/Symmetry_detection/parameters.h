@@ -59,7 +59,7 @@ constexpr double clustering_epsilon = 0.02;
 /// weight \f$ \gamma \f$ of the log-scale in the metric `detect_symmetries()` clusters with
 constexpr double clustering_gamma = 1.0;
 constexpr double minimum_area_ratio = 0.02;       ///< `minimum_area_ratio`
-constexpr std::size_t maximum_number_of_symmetries = 30; ///< `maximum_number_of_symmetries`
+constexpr std::size_t maximum_number_of_symmetries = 1000; ///< `maximum_number_of_symmetries`
 constexpr double global_area_ratio = 0.85;        ///< `global_area_ratio`
 } // namespace defaults
 
@@ -98,7 +98,7 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)
 
 /// smallest symmetric region reported, as a fraction of the total area. Default 0.02.
 CGAL_SYMMETRY_DETECTION_PARAMETER(minimum_area_ratio)
-/// number of most-voted modes extracted. Default 30.
+/// most symmetries reported, voted and composed (`detect_symmetries()`). Default 1000.
 CGAL_SYMMETRY_DETECTION_PARAMETER(maximum_number_of_symmetries)
 /// smallest region of an element of the point group (`find_symmetry_group()`), over the total area. Default 0.85.
 CGAL_SYMMETRY_DETECTION_PARAMETER(global_area_ratio)

@@ -1,0 +1,335 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_COMPOSE_SYMMETRIES_H
+#define CGAL_SYMMETRY_DETECTION_INTERNAL_COMPOSE_SYMMETRIES_H
+
+#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/internal/extraction_context.h>
+
+#include <CGAL/for_each.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+namespace internal {
+
+// The two sides of a symmetry T: its region R and its image I = T(R), as
+// sorted faces (the image: the faces that the region's centroids land on).
+template <class Surface>
+std::vector<std::size_t> image_faces(const Surface& surface, const Symmetry& s, double tolerance)
+{
+  std::vector<std::size_t> image;
+  image.reserve(s.region_faces.size());
+  for(std::size_t f : s.region_faces) {
+    const Eigen::Vector3d c = surface.centroid(f);
+    const auto hit = surface.near_face((s.matrix * c.homogeneous()).head<3>());
+    if(hit.first <= tolerance)
+      image.push_back(hit.second);
+  }
+  std::sort(image.begin(), image.end());
+  image.erase(std::unique(image.begin(), image.end()), image.end());
+  return image;
+}
+
+// A candidate product of two symmetries through a part they share: it maps
+// side `first_side` (0 the region, 1 the image) of symmetry `first`.
+struct Composition
+{
+  Eigen::Matrix4d matrix;
+  std::size_t first = 0, first_side = 0; // the side of `first` that is not shared
+};
+
+// What `add_compositions()` keeps between calls about the symmetries it has
+// seen: only products with a newer one are tried.
+struct Shared_parts
+{
+  std::vector<std::vector<std::size_t> > sides; // region (2k) and image (2k + 1) of symmetry k
+  std::vector<std::pair<std::size_t, std::uint32_t> > holders; // (face, side), sorted
+  std::vector<std::vector<Eigen::Vector3d> > points; // 16 points of the region of symmetry k
+  std::vector<Eigen::Vector3d> means;                // of those points
+  std::vector<Eigen::Matrix4d> inverses;             // of symmetry k
+  std::vector<char> copies;                          // whether symmetry k maps whole parts onto others
+  std::vector<std::size_t> component;                // of each face (element)
+  std::vector<double> component_area;
+  std::size_t verified = 0;                          // products grown so far
+
+  // the connected components of the surface, once
+  template <class Surface>
+  void find_components(const Surface& surface)
+  {
+    if(!component.empty() || surface.number_of_faces() == 0)
+      return;
+    const std::size_t none = std::numeric_limits<std::size_t>::max();
+    component.assign(surface.number_of_faces(), none);
+    std::vector<std::size_t> stack;
+    for(std::size_t f = 0; f < component.size(); ++f) {
+      if(component[f] != none)
+        continue;
+      const std::size_t c = component_area.size();
+      component_area.push_back(0.);
+      component[f] = c;
+      stack.push_back(f);
+      while(!stack.empty()) {
+        const std::size_t g = stack.back();
+        stack.pop_back();
+        component_area[c] += surface.area(g);
+        surface.for_each_neighbor(g, [&](std::size_t h) {
+          if(component[h] == none) {
+            component[h] = c;
+            stack.push_back(h);
+          }
+        });
+      }
+    }
+  }
+
+  // Whether the faces cover (80% of the area) the components they touch.
+  template <class Surface>
+  bool whole_components(const Surface& surface, const std::vector<std::size_t>& faces, std::vector<std::size_t>& touched) const
+  {
+    double area = 0;
+    touched.clear();
+    for(std::size_t f : faces) {
+      area += surface.area(f);
+      touched.push_back(component[f]);
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    double total = 0;
+    for(std::size_t c : touched)
+      total += component_area[c];
+    return !faces.empty() && area >= 0.8 * total;
+  }
+
+  // Whether a symmetry of that region and image maps whole components onto
+  // other whole components (copies of a part).
+  template <class Surface>
+  bool maps_copies(const Surface& surface, const std::vector<std::size_t>& region,
+                   const std::vector<std::size_t>& image) const
+  {
+    std::vector<std::size_t> from, to, both;
+    if(!whole_components(surface, region, from) || !whole_components(surface, image, to))
+      return false;
+    std::set_intersection(from.begin(), from.end(), to.begin(), to.end(), std::back_inserter(both));
+    return both.empty();
+  }
+
+  // Whether T (or its inverse) is symmetry k. For a map of copies: where k
+  // holds, within 2 tolerances on average on its region (T^-1 on its image).
+  // It is only defined there: the same map of one copy onto another composed
+  // with a slight turn of the copy onto itself (a near-sphere) is far from
+  // it across the rest of the input, and no new symmetry. Any other region
+  // may be flat, where different maps agree: those compare everywhere
+  // (`Extraction_context::same()`).
+  template <class Surface>
+  bool same(const Extraction_context<Surface>& context, const std::vector<Symmetry>& found, std::size_t k,
+            const Eigen::Matrix4d& T) const
+  {
+    const Eigen::Matrix4d& K = found[k].matrix;
+    if(!copies[k])
+      return context.same(T, K, inverses[k]);
+    const std::vector<Eigen::Vector3d>& P = points[k];
+    const double limit = 2. * context.tolerance;
+    // D q over q = B p for the points p: their mean norm is at least the norm
+    // at their mean (D is affine), which rejects most at the cost of one point
+    auto close = [&](const Eigen::Matrix4d& D, const Eigen::Matrix4d& B) {
+      if(P.empty() || (D * (B * means[k].homogeneous())).head<3>().norm() >= limit)
+        return false;
+      double d = 0;
+      for(const Eigen::Vector3d& p : P)
+        d += (D * (B * p.homogeneous())).head<3>().norm();
+      return d < limit * static_cast<double>(P.size());
+    };
+    return close(T - K, Eigen::Matrix4d::Identity()) || close(T - inverses[k], K);
+  }
+  template <class Surface>
+  bool known(const Extraction_context<Surface>& context, const std::vector<Symmetry>& found,
+             const Eigen::Matrix4d& T) const
+  {
+    for(std::size_t k = 0; k < points.size(); ++k)
+      if(same(context, found, k, T))
+        return true;
+    return false;
+  }
+};
+
+// Partial symmetries whose parts chain compose: if a maps R_a onto I_a and b
+// maps R_b onto I_b, with I_a mostly inside R_b, then b a maps R_a onto I_b
+// (and likewise through I_a in I_b, R_a in R_b, R_a in I_b). Many copies of
+// a part (a necklace of n links) have n(n-1)/2 distinct symmetries, too many
+// for each to get enough votes of its own, but the voted ones span them:
+// their products, grown and refined like a mode, and measured by the same
+// tests, are added with no votes (`Symmetry::composed`), round after round
+// until nothing new holds or `limit` symmetries are found (and at most
+// 2 `limit` products are grown in all).
+template <class ConcurrencyTag, class Surface>
+bool add_compositions(const Extraction_context<Surface>& context, std::vector<Symmetry>& found, Shared_parts& parts,
+                      std::size_t limit, bool with_scale)
+{
+  const Surface& surface = context.surface;
+  const std::size_t n_markers = 32;
+  std::vector<std::vector<std::size_t> >& sides = parts.sides;
+  std::vector<std::pair<std::size_t, std::uint32_t> >& holders = parts.holders;
+  auto add_sides = [&](std::size_t begin) {
+    sides.resize(2 * found.size());
+    std::vector<std::size_t> slots(found.size() - begin);
+    std::iota(slots.begin(), slots.end(), begin);
+    parts.points.resize(found.size());
+    parts.inverses.resize(found.size());
+    parts.means.resize(found.size());
+    parts.copies.resize(found.size());
+    std::vector<char> copies(found.size(), 0); // apart from the vector<char> the parallel loop reads
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      parts.points[k].clear();
+      for(std::size_t i = 0; i < found[k].region_faces.size(); i += (std::max<std::size_t>)(1, found[k].region_faces.size() / 16))
+        parts.points[k].push_back(surface.centroid(found[k].region_faces[i]));
+      parts.means[k] = Eigen::Vector3d::Zero();
+      for(const Eigen::Vector3d& p : parts.points[k])
+        parts.means[k] += p / static_cast<double>(parts.points[k].size());
+      parts.inverses[k] = found[k].matrix.inverse();
+      sides[2 * k] = found[k].region_faces;
+      std::sort(sides[2 * k].begin(), sides[2 * k].end());
+      // only copies compose: the image of any other region is not needed
+      std::vector<std::size_t> touched;
+      sides[2 * k + 1].clear();
+      if(parts.whole_components(surface, sides[2 * k], touched))
+        sides[2 * k + 1] = image_faces(surface, found[k], context.tolerance);
+      copies[k] = parts.maps_copies(surface, sides[2 * k], sides[2 * k + 1]) ? 1 : 0;
+      return true;
+    });
+    for(std::size_t k = begin; k < found.size(); ++k)
+      parts.copies[k] = copies[k];
+    const std::size_t old = holders.size();
+    for(std::size_t side = 2 * begin; side < sides.size(); ++side)
+      for(std::size_t f : parts.copies[side / 2] ? sides[side] : std::vector<std::size_t>())
+        holders.emplace_back(f, static_cast<std::uint32_t>(side));
+    std::sort(holders.begin() + old, holders.end());
+    std::inplace_merge(holders.begin(), holders.begin() + old, holders.end());
+  };
+  auto markers = [&](std::size_t side) {
+    std::vector<std::size_t> m;
+    const std::vector<std::size_t>& faces = sides[side];
+    for(std::size_t k = 0; k < faces.size(); k += (std::max<std::size_t>)(1, faces.size() / n_markers))
+      m.push_back(faces[k]);
+    return m;
+  };
+  // the product through side x of a and side y of b, mapping the other side of a
+  auto compose = [&](std::size_t x, std::size_t y) {
+    const Eigen::Matrix4d& A = found[x / 2].matrix;
+    const Eigen::Matrix4d& B = found[y / 2].matrix;
+    const Eigen::Matrix4d Ta = x % 2 ? A : Eigen::Matrix4d(A.inverse()); // onto side x
+    const Eigen::Matrix4d Tb = y % 2 ? Eigen::Matrix4d(B.inverse()) : B; // from side y
+    return Composition{Tb * Ta, x / 2, x % 2 ? 0u : 1u};
+  };
+
+  std::size_t fresh = sides.size() / 2; // symmetries from `fresh` on are new in this round
+  if(fresh == found.size())
+    return false;
+  parts.find_components(surface);
+  add_sides(fresh);
+  bool new_copies = std::find(parts.copies.begin() + fresh, parts.copies.end(), 1) != parts.copies.end();
+  for(int round = 0; round < 16 && found.size() < limit; ++round) {
+    // inside[x]: the sides y that hold most markers of side x
+    std::vector<std::vector<std::size_t> > inside(sides.size());
+    for(std::size_t x = 0; x < sides.size(); ++x) {
+      if(!parts.copies[x / 2])
+        continue;
+      const std::vector<std::size_t> m = markers(x);
+      std::vector<std::size_t> hits(sides.size(), 0);
+      for(std::size_t f : m) {
+        auto range = std::equal_range(holders.begin(), holders.end(), std::make_pair(f, std::uint32_t(0)),
+                                      [](const auto& u, const auto& v) { return u.first < v.first; });
+        for(auto it = range.first; it != range.second; ++it)
+          ++hits[it->second];
+      }
+      for(std::size_t y = 0; y < sides.size(); ++y)
+        if(y != x && !m.empty() && 2 * hits[y] >= m.size())
+          inside[x].push_back(y);
+    }
+    // A symmetry whose two sides lie in those of a larger one (an accidental
+    // partial similarity between two copies that a true symmetry maps
+    // whole) is no factor: its products would repeat its error on every copy.
+    auto holds = [&](std::size_t x, std::size_t y) { return std::binary_search(inside[x].begin(), inside[x].end(), y); };
+    std::vector<char> dominated(found.size(), 0);
+    for(std::size_t k = 0; k < found.size(); ++k)
+      for(std::size_t y : inside[2 * k]) {
+        const std::size_t j = y / 2;
+        if(j != k && found[j].region_area > found[k].region_area && holds(2 * k + 1, y % 2 ? 2 * j : 2 * j + 1))
+          dominated[k] = 1;
+      }
+    // pairs of sides (one of a new symmetry) where most markers of the first lie in the second
+    std::vector<Composition> candidates;
+    for(std::size_t x = 0; x < sides.size(); ++x)
+      for(std::size_t y : inside[x])
+        if((x / 2 >= fresh || y / 2 >= fresh) && parts.copies[x / 2] && parts.copies[y / 2] && !dominated[x / 2] &&
+           !dominated[y / 2])
+          candidates.push_back(compose(x, y));
+    // the new ones (not among the found, nor the same as an earlier
+    // candidate), at most 2 `limit` grown in all
+    std::vector<Composition> distinct;
+    std::vector<Eigen::Matrix4d> distinct_inverses;
+    for(const Composition& c : candidates) {
+      if(parts.verified + distinct.size() >= 2 * limit)
+        break;
+      bool repeated = parts.known(context, found, c.matrix);
+      for(std::size_t k = 0; k < distinct.size() && !repeated; ++k)
+        repeated = context.same(c.matrix, distinct[k].matrix, distinct_inverses[k]);
+      if(!repeated) {
+        distinct.push_back(c);
+        distinct_inverses.push_back(c.matrix.inverse());
+      }
+    }
+    parts.verified += distinct.size();
+    std::vector<Symmetry> made(distinct.size());
+    std::vector<char> kept(distinct.size(), 0);
+    std::vector<std::size_t> slots(distinct.size());
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      const std::vector<std::size_t>& seeds = sides[2 * distinct[k].first + distinct[k].first_side];
+      Eigen::Matrix4d T = distinct[k].matrix;
+      std::vector<std::size_t> region = grow_region(surface, T, seeds, context.tolerance);
+      if(region.size() < 4)
+        return true;
+      // a product carries the errors of both factors: a few ICP steps on a subset
+      T = refine(surface, T, subset(region_points(surface, region), 250), with_scale, 3);
+      region = grow_region(surface, T, seeds, context.tolerance);
+      // only copies compose: a product must map whole parts too
+      kept[k] = context.measure(T, region, made[k]) && parts.maps_copies(surface, region, image_faces(surface, made[k], context.tolerance)) ? 1 : 0;
+      made[k].composed = true;
+      made[k].votes = 0;
+      return true;
+    });
+    fresh = found.size();
+    for(std::size_t k = 0; k < made.size() && found.size() < limit; ++k) {
+      if(kept[k] && !parts.known(context, found, made[k].matrix)) {
+        bool duplicate = false; // of one added in this round
+        for(std::size_t j = fresh; j < found.size() && !duplicate; ++j)
+          duplicate = context.same(found[j].matrix, made[k].matrix);
+        if(!duplicate)
+          found.push_back(std::move(made[k]));
+      }
+    }
+    if(found.size() == fresh)
+      break;
+    add_sides(fresh);
+    new_copies = new_copies || found.size() > fresh;
+    if(found.size() == fresh)
+      break;
+  }
+  return new_copies;
+}
+
+} // namespace internal
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_INTERNAL_COMPOSE_SYMMETRIES_H

@@ -1,0 +1,120 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACTION_CONTEXT_H
+#define CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACTION_CONTEXT_H
+
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/extract_symmetry.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+namespace internal {
+
+// What the extraction of a symmetry from a transformation and a region needs
+// of the input, and the two tests every extracted (or composed) symmetry
+// passes: `measure()` keeps a true symmetry with its fields filled, and
+// `same()` tells two transformations (or one and the other's inverse) apart.
+template <class Surface>
+struct Extraction_context
+{
+  const Surface& surface;
+  double tolerance = 0;     // distance within which a point counts as mapped
+  double scale = 0;         // the input's invariant length scale
+  double minimum_area = 0;  // smallest region kept, over the total area
+  double diagonal = 0;      // of the bounding box
+  Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity(); // the reference reflection of the logs
+  std::vector<Eigen::Vector3d> probes; // points to compare transformations on
+  Eigen::Vector3d probe_mean = Eigen::Vector3d::Zero();
+
+  Extraction_context(const Surface& s, const std::vector<Eigen::Vector3d>& support, double tol, double length,
+                     double min_area, const Eigen::Matrix4d& reflection)
+      : surface(s), tolerance(tol), scale(length), minimum_area(min_area), mirror(reflection)
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for(const Eigen::Vector3d& p : support) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    diagonal = support.empty() ? 0. : (hi - lo).norm();
+    // about 200 points, evenly strided over the support
+    for(std::size_t k = 0; k < support.size(); k += (std::max<std::size_t>)(1, support.size() / 200))
+      probes.push_back(support[k]);
+    for(const Eigen::Vector3d& p : probes)
+      probe_mean += p;
+    if(!probes.empty())
+      probe_mean /= static_cast<double>(probes.size());
+  }
+
+  // whether a and b (or b's inverse) move the probes by less than 2 tolerances
+  // apart on average. The mean of |(a - b) p| is at least |(a - b) mean(p)|
+  // (the map is affine), which rejects most pairs at the cost of one point.
+  bool same(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) const { return same(a, b, b.inverse()); }
+  bool same(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const Eigen::Matrix4d& b_inverse) const
+  {
+    const double limit = 2. * tolerance * static_cast<double>(probes.size());
+    auto close = [&](const Eigen::Matrix4d& c) {
+      if(((a - c) * probe_mean.homogeneous()).head<3>().norm() * static_cast<double>(probes.size()) >= limit)
+        return false;
+      double d = 0;
+      for(const Eigen::Vector3d& p : probes)
+        d += ((a - c) * p.homogeneous()).head<3>().norm();
+      return d < limit;
+    };
+    return close(b) || close(b_inverse);
+  }
+
+  // Fills `s` from T and its region, and whether it is a symmetry: it moves
+  // its region (refinement may pull a weak mode to the identity, which holds
+  // everywhere), the smaller of the region and its image covers
+  // `minimum_area` (a similarity that shrinks a region onto a spot fits it
+  // trivially), and its errors are not those of an accidental fit.
+  bool measure(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, Symmetry& s) const
+  {
+    const std::vector<Eigen::Vector3d> points = region_points(surface, region);
+    double moved = 0;
+    for(const Eigen::Vector3d& p : points)
+      moved += ((T * p.homogeneous()).head<3>() - p).norm();
+    if(points.empty() || moved < 0.1 * scale * static_cast<double>(points.size()))
+      return false;
+    s.matrix = T;
+    s.region_faces = region;
+    s.region_area = area_of(surface, region);
+    s.area_rel = s.region_area / surface.total_area();
+    const double w2 = std::pow(std::abs(T.topLeftCorner<3, 3>().determinant()), 2. / 3.);
+    if(s.area_rel * (std::min)(1., w2) < minimum_area)
+      return false;
+    const std::vector<double> errors = distances(surface, T, points);
+    double sum = 0;
+    std::size_t close = 0;
+    for(double e : errors) {
+      sum += e * e;
+      close += e <= 0.5 * tolerance ? 1 : 0;
+    }
+    s.rms_error = errors.empty() ? 0. : std::sqrt(sum / errors.size());
+    // An accidental partial symmetry (two parts that happen to cross within
+    // the tolerance) spreads its errors over the band: RMS about half of it,
+    // and only 45-77% of the region within half of it. A true one, even
+    // under noise of a third of the band, keeps 80% there.
+    if(s.rms_error > 0.3 * tolerance && close < 0.8 * errors.size())
+      return false;
+    s.rms_error_rel = diagonal > 0 ? s.rms_error / diagonal : 0.;
+    classify(s, scale);
+    const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
+    s.log = Sim3_log_map<>().log(improper ? Eigen::Matrix4d(mirror * T) : T);
+    return true;
+  }
+};
+
+} // namespace internal
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACTION_CONTEXT_H
