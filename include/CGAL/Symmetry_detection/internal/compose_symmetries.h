@@ -187,7 +187,7 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
     parts.inverses.resize(found.size());
     parts.means.resize(found.size());
     parts.copies.resize(found.size());
-    std::vector<char> copies(found.size(), 0); // apart from the vector<char> the parallel loop reads
+    std::vector<char> copies(found.size(), 0); // of the new ones, set in parallel
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
       parts.points[k].clear();
       for(std::size_t i = 0; i < found[k].region_faces.size(); i += (std::max<std::size_t>)(1, found[k].region_faces.size() / 16))
