@@ -150,20 +150,31 @@ inline Scene ring_scene(unsigned seed, int n)
 // A necklace (the paper's Sec. 5.3 scene): n copies of one link, an
 // anisotropically stretched blob (no near-symmetry of its own), 2.6 apart on
 // a wavy circle and each turned at random: n (n - 1) / 2 distinct partial
-// symmetries, one per pair of links.
-inline Scene necklace_scene(unsigned seed, int n)
+// symmetries, one per pair of links. With two kinds, links alternate between
+// two different blobs, and only links of one kind map onto each other.
+inline Scene necklace_scene(unsigned seed, int n, int kinds = 1)
 {
   Random rnd(seed);
-  Eigen::Matrix4d stretch = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d stretch = Eigen::Matrix4d::Identity(), other = Eigen::Matrix4d::Identity();
   stretch(0, 0) = 1.6;
   stretch(2, 2) = 0.65;
+  other(1, 1) = 1.4;
+  other(2, 2) = 0.75;
   const double R = n * 2.6 / (2 * M_PI);
-  std::vector<Eigen::Matrix4d> placements;
+  const Mesh links[2] = {transformed(blob(seed - 4, 48, 24), stretch), transformed(blob(seed - 3, 48, 24), other)};
+  std::vector<Eigen::Matrix4d> placements[2];
   for(int k = 0; k < n; ++k) {
     const double a = 2 * M_PI * k / n;
-    placements.push_back(rigid(rnd.rotation(), Eigen::Vector3d(R * std::cos(a), R * std::sin(a), 0.3 * std::sin(3 * a))));
+    placements[kinds > 1 ? k % 2 : 0].push_back(
+        rigid(rnd.rotation(), Eigen::Vector3d(R * std::cos(a), R * std::sin(a), 0.3 * std::sin(3 * a))));
   }
-  return copies_scene(transformed(blob(seed - 4, 48, 24), stretch), placements);
+  Scene s = copies_scene(links[0], placements[0]);
+  if(kinds > 1) {
+    const Scene t = copies_scene(links[1], placements[1]);
+    s.mesh.join(t.mesh);
+    s.truth.insert(s.truth.end(), t.truth.begin(), t.truth.end());
+  }
+  return s;
 }
 
 // a blob and its mirror image through a random plane (one reflection)

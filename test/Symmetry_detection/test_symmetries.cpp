@@ -158,18 +158,18 @@ TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
   }
 }
 
-TEST(DetectSymmetries, CopiesUpToFourTimesApartInSizeAreSimilarities)
+TEST(DetectSymmetries, CopiesUpToSixteenTimesApartInSizeAreSimilarities)
 {
-  // three copies of a blob at scales drawn log-uniformly in [0.5, 2] (ratios
-  // up to 4), 8 apart, as is and under a random similarity: the three
-  // similarities between them are the most voted, each with its scale (or
-  // its inverse) within 2%
+  // three copies of a blob at scales drawn log-uniformly in [1/4, 4] (ratios
+  // up to 16), 16 apart, as is and under a random similarity: the three
+  // similarities between them are the most voted (or composed), each with
+  // its scale (or its inverse) within 2%
   sd_test::Random draw(77), rnd(78);
   for(int scene_id = 0; scene_id < 2; ++scene_id) {
     std::vector<Eigen::Matrix4d> placements = random_placements(44 + scene_id, 3);
     for(Eigen::Matrix4d& P : placements) {
-      P.topLeftCorner<3, 3>() *= std::exp(draw.uniform(std::log(0.5), std::log(2.)));
-      P.topRightCorner<3, 1>() *= 2.;
+      P.topLeftCorner<3, 3>() *= std::exp(draw.uniform(std::log(0.25), std::log(4.)));
+      P.topRightCorner<3, 1>() *= 4.;
     }
     const Copies_scene scene(41 + scene_id, placements);
     for(int trial = 0; trial < 2; ++trial) {
@@ -270,17 +270,20 @@ TEST(DetectSymmetries, NecklaceOfThirtyTwoLinksListsItsPairsUnderASimilarity)
 {
   // 496 distinct symmetries, about 7 true votes each among 300,000: the
   // voted ones span the links, their products through the shared links give
-  // the rest (no fixed number of modes)
-  const sd_test::Scene clean = sd_test::necklace_scene(7, 32);
-  ASSERT_EQ(clean.truth.size(), 496u);
+  // the rest (no fixed number of modes), and a link that no voted one
+  // reaches gets its own votes clustered. With two kinds of links
+  // alternating, 2 x 120 symmetries, and no product across kinds.
   sd_test::Random rnd(9);
-  for(int trial = 0; trial < 2; ++trial) {
+  for(int trial = 0; trial < 3; ++trial) {
+    const int kinds = trial < 2 ? 1 : 2;
+    const sd_test::Scene clean = sd_test::necklace_scene(7, 32, kinds);
+    ASSERT_EQ(clean.truth.size(), kinds == 1 ? 496u : 240u);
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(30., rnd.rotation(), rnd.in_ball(100.));
+                                         : sd_test::similarity(trial == 1 ? 30. : 0.05, rnd.rotation(), rnd.in_ball(100.));
     const sd_test::Scene scene = clean.transformed_by(F);
     const std::vector<SD::Symmetry> found = detect(scene.mesh, 1);
     const sd_test::Score score = sd_test::score(matrices_of(found), scene);
-    EXPECT_GE(score.recall(), 0.8) << "trial " << trial << ": " << score.found << " of " << score.truths;
+    EXPECT_GE(score.recall(), 0.9) << "trial " << trial << ": " << score.found << " of " << score.truths;
     EXPECT_GE(score.precision(), 0.95) << "trial " << trial;
     std::size_t composed = 0;
     for(const SD::Symmetry& s : found)

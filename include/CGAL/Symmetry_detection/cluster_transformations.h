@@ -184,96 +184,25 @@ std::vector<std::size_t> densest_votes(const Logs& logs, const std::vector<std::
   return picked;
 }
 
-} // namespace internal
-/// \endcond
-
-/*!
-\ingroup PkgSymmetryDetectionRef
-
-finds the modes of the voting cloud by mean shift (Shi et al. 2016, eq. 11,
-with the inverse-aware distance of eq. 14): a transformation and its inverse
-vote for the same mode.
-
-The kernel is a Gaussian of the metric's (squared) distance,
-\f$ K = \exp(-d / 2\sigma^2) \f$, with
-\f$ \sigma \f$ = `kernel_size_ratio` times the mean distance between random
-pairs of votes (the paper's automatic calibration, in \f$ [0.01, 0.1] \f$).
-Seeds are taken from the most populated cells of a grid of size
-\f$ 2\sigma \f$ over rotation-invariant features of the votes (angle,
-translation along the axis, distance of the axis, log-scale; the length of
-small rotations' translation), so that a small cluster among many noisy votes
-is not missed and moving the input keeps the seeds; further seeds are the
-`number_of_seeds` / 8 votes of highest kernel density among
-5 `number_of_seeds` evenly strided ones, each more than \f$ 2\sigma \f$
-from the previous (the grid's features do not see the direction of an axis,
-so a small cluster can share its cells with many scattered votes); each climbs to its mode
-(on an evenly strided subset of at most 100,000 votes), modes
-closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
-identity are dropped (nearby samples of one part vote for it), and every vote
-joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
-and scale parts, which holds exactly the votes that pass the lower bound
-\f$ \alpha|\omega|^2 + \gamma s^2 \le 9\sigma^2 \f$, before any exact
-distance, so no pass is quadratic in the number of votes (except among
-pure translations, whose rotation and scale parts coincide). A climb stops
-when the mode moves less than \f$ 0.001\sigma \f$. Direct and
-mirrored votes are clustered separately. Clusters are sorted by votes.
-
-\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
-`CGAL::Parallel_if_available_tag`; the result does not depend on it.
-\tparam Metric a model of `AdjointInvariantMetric`
-
-\param cloud the output of `pair_samples()`
-\param np optional named parameters among:
-\cgalNamedParamsBegin
-\cgalParam{`parameters::kernel_size_ratio`, \f$ \sigma \f$ over the mean distance between votes, `double`, 0.02}
-\cgalParam{`parameters::number_of_seeds`, mean-shift seeds, `std::size_t`, 2000}
-\cgalParam{`random_seed`, seed of the choice of seeds, `unsigned int`, 0}
-\cgalNamedParamsEnd
-\param metric the distance between votes
-\param kernel_size if not null, receives \f$ \sigma \f$
-
-\throws std::invalid_argument if a parameter is out of range.
-*/
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric = Adjoint_invariant_metric<>,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
-std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
-                                             const NamedParameters& np = CGAL::parameters::default_values(),
-                                             const Metric& metric = Metric(), double* kernel_size = nullptr)
+// The modes of the votes `subset` (indices into the cloud's votes) for the
+// kernel size sigma, as documented for `cluster_transformations()`; members
+// index the cloud's votes.
+template <class ConcurrencyTag, class Metric>
+std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const std::vector<std::size_t>& subset,
+                                      const Metric& metric, double sigma, std::size_t n_seeds)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   typedef Eigen::Matrix<double, 7, 1> Log;
-  const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), parameters::defaults::kernel_size_ratio);
-  const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), parameters::defaults::number_of_seeds);
-  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  if(!(ratio > 0 && ratio <= 1) || n_seeds == 0)
-    throw std::invalid_argument("cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
-
   const std::vector<Transformation>& votes = cloud.transformations;
   std::vector<Cluster> clusters;
-  if(votes.empty())
-    return clusters;
   std::vector<Log> logs(votes.size());
-  for(std::size_t k = 0; k < votes.size(); ++k)
+  for(std::size_t k : subset)
     logs[k] = votes[k].log;
-
-  // sigma from the mean (root) distance between random pairs of votes
-  internal::Random_generator rng(seed);
-  double sum = 0;
-  const std::size_t n_pairs = 4000;
-  for(std::size_t k = 0; k < n_pairs; ++k)
-    sum += std::sqrt(metric.inverse_aware_distance(logs[rng.index(logs.size())], logs[rng.index(logs.size())]));
-  const double sigma = ratio * sum / n_pairs;
-  if(kernel_size)
-    *kernel_size = sigma;
-  if(!(sigma > 0))
-    return clusters; // all votes coincide: no structure to find
   const double sigma2 = sigma * sigma, reach2 = 9. * sigma2;
 
   for(int pass = 0; pass < 2; ++pass) {
     const bool mirrored = pass == 1;
     std::vector<std::size_t> ids;
-    for(std::size_t k = 0; k < votes.size(); ++k)
+    for(std::size_t k : subset)
       if(votes[k].mirrored == mirrored)
         ids.push_back(k);
     if(ids.empty())
@@ -399,6 +328,89 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
   std::stable_sort(clusters.begin(), clusters.end(),
                    [](const Cluster& a, const Cluster& b) { return a.members.size() > b.members.size(); });
   return clusters;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgSymmetryDetectionRef
+
+finds the modes of the voting cloud by mean shift (Shi et al. 2016, eq. 11,
+with the inverse-aware distance of eq. 14): a transformation and its inverse
+vote for the same mode.
+
+The kernel is a Gaussian of the metric's (squared) distance,
+\f$ K = \exp(-d / 2\sigma^2) \f$, with
+\f$ \sigma \f$ = `kernel_size_ratio` times the mean distance between random
+pairs of votes (the paper's automatic calibration, in \f$ [0.01, 0.1] \f$).
+Seeds are taken from the most populated cells of a grid of size
+\f$ 2\sigma \f$ over rotation-invariant features of the votes (angle,
+translation along the axis, distance of the axis, log-scale; the length of
+small rotations' translation), so that a small cluster among many noisy votes
+is not missed and moving the input keeps the seeds; further seeds are the
+`number_of_seeds` / 8 votes of highest kernel density among
+5 `number_of_seeds` evenly strided ones, each more than \f$ 2\sigma \f$
+from the previous (the grid's features do not see the direction of an axis,
+so a small cluster can share its cells with many scattered votes); each climbs to its mode
+(on an evenly strided subset of at most 100,000 votes), modes
+closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
+identity are dropped (nearby samples of one part vote for it), and every vote
+joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
+and scale parts, which holds exactly the votes that pass the lower bound
+\f$ \alpha|\omega|^2 + \gamma s^2 \le 9\sigma^2 \f$, before any exact
+distance, so no pass is quadratic in the number of votes (except among
+pure translations, whose rotation and scale parts coincide). A climb stops
+when the mode moves less than \f$ 0.001\sigma \f$. Direct and
+mirrored votes are clustered separately. Clusters are sorted by votes.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+`CGAL::Parallel_if_available_tag`; the result does not depend on it.
+\tparam Metric a model of `AdjointInvariantMetric`
+
+\param cloud the output of `pair_samples()`
+\param np optional named parameters among:
+\cgalNamedParamsBegin
+\cgalParam{`parameters::kernel_size_ratio`, \f$ \sigma \f$ over the mean distance between votes, `double`, 0.02}
+\cgalParam{`parameters::number_of_seeds`, mean-shift seeds, `std::size_t`, 2000}
+\cgalParam{`random_seed`, seed of the choice of seeds, `unsigned int`, 0}
+\cgalNamedParamsEnd
+\param metric the distance between votes
+\param kernel_size if not null, receives \f$ \sigma \f$
+
+\throws std::invalid_argument if a parameter is out of range.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric = Adjoint_invariant_metric<>,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
+                                             const NamedParameters& np = CGAL::parameters::default_values(),
+                                             const Metric& metric = Metric(), double* kernel_size = nullptr)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), parameters::defaults::kernel_size_ratio);
+  const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), parameters::defaults::number_of_seeds);
+  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  if(!(ratio > 0 && ratio <= 1) || n_seeds == 0)
+    throw std::invalid_argument("cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
+
+  const std::vector<Transformation>& votes = cloud.transformations;
+  if(votes.empty())
+    return std::vector<Cluster>();
+  // sigma from the mean (root) distance between random pairs of votes
+  internal::Random_generator rng(seed);
+  double sum = 0;
+  const std::size_t n_pairs = 4000;
+  for(std::size_t k = 0; k < n_pairs; ++k)
+    sum += std::sqrt(metric.inverse_aware_distance(votes[rng.index(votes.size())].log, votes[rng.index(votes.size())].log));
+  const double sigma = ratio * sum / n_pairs;
+  if(kernel_size)
+    *kernel_size = sigma;
+  if(!(sigma > 0))
+    return std::vector<Cluster>(); // all votes coincide: no structure to find
+  std::vector<std::size_t> all(votes.size());
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  return internal::mean_shift_modes<ConcurrencyTag>(cloud, all, metric, sigma, n_seeds);
 }
 
 } // namespace Symmetry_detection

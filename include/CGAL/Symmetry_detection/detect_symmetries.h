@@ -217,40 +217,81 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   const bool noisy = noise_sets_tolerance(samples);
   double floor = std::numeric_limits<double>::infinity();
   bool cancelled = false;
-  std::size_t next = 0, idle = patience;
-  while(next < clusters.size() && (next < leading || idle < patience) && found.size() < maximum) {
-    if(!progress(0.7 + 0.3 * next / clusters.size())) {
-      cancelled = true;
-      break;
-    }
-    std::vector<std::size_t> modes;
-    for(; next < clusters.size() && modes.size() < chunk; ++next) {
+  // the next chunk of `modes` from `next` on: whether it (or the products it
+  // makes) found a new map of copies
+  auto extract_chunk = [&](const std::vector<Cluster>& list, std::size_t& next) {
+    std::vector<std::size_t> picked;
+    for(; next < list.size() && picked.size() < chunk; ++next) {
       bool explained = false;
-      const Eigen::Matrix4d T = transformation_of(clusters[next]);
+      const Eigen::Matrix4d T = transformation_of(list[next]);
       for(std::size_t k = 0; k < parts.points.size() && !explained; ++k)
         if(parts.same(context, found, k, T)) {
           explained = true;
-          found[k].votes += clusters[next].members.size();
+          found[k].votes += list[next].members.size();
           found[k].composed = false;
         }
       if(!explained)
-        modes.push_back(next);
+        picked.push_back(next);
     }
-    std::vector<Symmetry> candidates(modes.size());
-    std::vector<char> kept(modes.size(), 0);
-    std::vector<std::size_t> slots(modes.size());
+    std::vector<Symmetry> candidates(picked.size());
+    std::vector<char> kept(picked.size(), 0);
+    std::vector<std::size_t> slots(picked.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
-      kept[k] = extract(clusters[modes[k]], candidates[k]) ? 1 : 0;
+      kept[k] = extract(list[picked[k]], candidates[k]) ? 1 : 0;
       return true;
     });
-    for(std::size_t k = 0; k < modes.size(); ++k)
+    for(std::size_t k = 0; k < picked.size(); ++k)
       if(kept[k])
         floor = (std::min)(floor, candidates[k].rms_error);
-    for(std::size_t k = 0; k < modes.size(); ++k)
+    for(std::size_t k = 0; k < picked.size(); ++k)
       if(kept[k] && !(noisy && candidates[k].rms_error > 1.4 * floor))
         merge(std::move(candidates[k]));
-    idle = add_compositions<ConcurrencyTag>(context, found, parts, maximum, !rigid_only) ? 0 : idle + 1;
+    return add_compositions<ConcurrencyTag>(context, found, parts, maximum, !rigid_only);
+  };
+  std::size_t next = 0, idle = patience;
+  while(next < clusters.size() && (next < leading || idle < patience) && found.size() < maximum) {
+    if(!progress(0.7 + 0.25 * next / clusters.size())) {
+      cancelled = true;
+      break;
+    }
+    idle = extract_chunk(clusters, next) ? 0 : idle + 1;
+  }
+  // A copy that no map of copies reaches got too few votes per pair for a
+  // mode of the whole cloud (the climb runs on a subset of it): its own
+  // votes are clustered alone, with the same kernel, and their modes
+  // extracted until a map of copies reaches it; the products then reach the
+  // rest. Largest copies first; a few in a row that find nothing end it
+  // (parts that have no copy).
+  const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), parameters::defaults::number_of_seeds);
+  std::vector<char> reached = parts.reached_components();
+  std::vector<std::size_t> lone;
+  for(std::size_t c = 0; c < reached.size(); ++c)
+    if(!reached[c] && parts.component_area[c] >= minimum_area * surface.total_area())
+      lone.push_back(c);
+  std::stable_sort(lone.begin(), lone.end(), [&](std::size_t a, std::size_t b) { return parts.component_area[a] > parts.component_area[b]; });
+  const bool some_reached = std::find(reached.begin(), reached.end(), 1) != reached.end();
+  for(std::size_t k = 0, misses = 0; some_reached && !cancelled && k < lone.size() && misses < 4 && found.size() < maximum; ++k) {
+    const std::size_t c = lone[k];
+    if(reached[c])
+      continue;
+    if(!progress(0.95 + 0.05 * k / lone.size())) {
+      cancelled = true;
+      break;
+    }
+    std::vector<std::size_t> own;
+    for(std::size_t id = 0; id < cloud.transformations.size(); ++id) {
+      const Transformation& t = cloud.transformations[id];
+      if(parts.component[samples.samples[t.source].face] == c || parts.component[samples.samples[t.target].face] == c)
+        own.push_back(id);
+    }
+    const std::vector<Cluster> modes = mean_shift_modes<ConcurrencyTag>(
+        cloud, own, metric, stats.kernel_size, (std::max<std::size_t>)(64, n_seeds * own.size() / cloud.transformations.size()));
+    for(std::size_t from = 0; from < modes.size() && from < 2 * chunk && !reached[c] && found.size() < maximum;) {
+      extract_chunk(modes, from);
+      reached = parts.reached_components();
+    }
+    misses = reached[c] ? 0 : misses + 1;
   }
   // the floor may have dropped since a symmetry was kept
   if(noisy)
@@ -314,7 +355,14 @@ whole copies and is not a found one on that one's region; round after round
 until nothing new holds. So the \f$ n(n-1)/2 \f$ symmetries of \f$ n \f$ copies of a part,
 too many for each to get votes of its own, follow from those that span the
 copies. A symmetry whose region and image lie in those of a larger one (an
-accidental partial similarity between two copies) is no factor. Every threshold is relative to the input's
+accidental partial similarity between two copies) is no factor. Once maps
+of copies are found, a connected component of at least
+`minimum_area_ratio` of the area that none of them reaches (its pairs got
+too few votes for a mode of the whole cloud, which the climb samples) gets
+its own votes (those with a sample on it) clustered alone with the same
+kernel and up to 16 of their modes extracted in the same way, until a map
+of copies reaches it; largest components first, until 4 in a row find
+none. Every threshold is relative to the input's
 invariant scale, so moving, rotating or scaling the input gives the same
 symmetries, conjugated.
 

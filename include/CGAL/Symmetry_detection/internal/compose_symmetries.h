@@ -110,17 +110,27 @@ struct Shared_parts
     return !faces.empty() && area >= 0.8 * total;
   }
 
+  // Whether the image covers whole components, none of `from` (those of the
+  // region): a map of copies of a part onto others.
+  template <class Surface>
+  bool maps_onto_others(const Surface& surface, const std::vector<std::size_t>& from,
+                        const std::vector<std::size_t>& image) const
+  {
+    std::vector<std::size_t> to, both;
+    if(!whole_components(surface, image, to))
+      return false;
+    std::set_intersection(from.begin(), from.end(), to.begin(), to.end(), std::back_inserter(both));
+    return both.empty();
+  }
+
   // Whether a symmetry of that region and image maps whole components onto
   // other whole components (copies of a part).
   template <class Surface>
   bool maps_copies(const Surface& surface, const std::vector<std::size_t>& region,
                    const std::vector<std::size_t>& image) const
   {
-    std::vector<std::size_t> from, to, both;
-    if(!whole_components(surface, region, from) || !whole_components(surface, image, to))
-      return false;
-    std::set_intersection(from.begin(), from.end(), to.begin(), to.end(), std::back_inserter(both));
-    return both.empty();
+    std::vector<std::size_t> from;
+    return whole_components(surface, region, from) && maps_onto_others(surface, from, image);
   }
 
   // Whether T (or its inverse) is symmetry k. For a map of copies: where k
@@ -137,19 +147,17 @@ struct Shared_parts
     const Eigen::Matrix4d& K = found[k].matrix;
     if(!copies[k])
       return context.same(T, K, inverses[k]);
-    const std::vector<Eigen::Vector3d>& P = points[k];
     const double limit = 2. * context.tolerance;
-    // D q over q = B p for the points p: their mean norm is at least the norm
-    // at their mean (D is affine), which rejects most at the cost of one point
-    auto close = [&](const Eigen::Matrix4d& D, const Eigen::Matrix4d& B) {
-      if(P.empty() || (D * (B * means[k].homogeneous())).head<3>().norm() >= limit)
-        return false;
-      double d = 0;
-      for(const Eigen::Vector3d& p : P)
-        d += (D * (B * p.homogeneous())).head<3>().norm();
-      return d < limit * static_cast<double>(P.size());
-    };
-    return close(T - K, Eigen::Matrix4d::Identity()) || close(T - inverses[k], K);
+    return moves_less_than(T - K, points[k], means[k], limit) ||
+           moves_less_than(Eigen::Matrix4d((T - inverses[k]) * K), points[k], means[k], limit);
+  }
+  // Whether each component holds a side of a map of copies.
+  std::vector<char> reached_components() const
+  {
+    std::vector<char> reached(component_area.size(), 0);
+    for(const auto& h : holders)
+      reached[component[h.first]] = 1;
+    return reached;
   }
   template <class Surface>
   bool known(const Extraction_context<Surface>& context, const std::vector<Symmetry>& found,
@@ -179,15 +187,16 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
   const std::size_t n_markers = 32;
   std::vector<std::vector<std::size_t> >& sides = parts.sides;
   std::vector<std::pair<std::size_t, std::uint32_t> >& holders = parts.holders;
-  auto add_sides = [&](std::size_t begin) {
+  // the sides of the symmetries from `begin` on; `images[k - begin]`, if
+  // given, is the image of symmetry k
+  auto add_sides = [&](std::size_t begin, std::vector<std::vector<std::size_t> >&& images) {
     sides.resize(2 * found.size());
     std::vector<std::size_t> slots(found.size() - begin);
     std::iota(slots.begin(), slots.end(), begin);
     parts.points.resize(found.size());
     parts.inverses.resize(found.size());
     parts.means.resize(found.size());
-    parts.copies.resize(found.size());
-    std::vector<char> copies(found.size(), 0); // of the new ones, set in parallel
+    parts.copies.resize(found.size(), 0);
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
       parts.points[k].clear();
       for(std::size_t i = 0; i < found[k].region_faces.size(); i += (std::max<std::size_t>)(1, found[k].region_faces.size() / 16))
@@ -201,13 +210,13 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
       // only copies compose: the image of any other region is not needed
       std::vector<std::size_t> touched;
       sides[2 * k + 1].clear();
-      if(parts.whole_components(surface, sides[2 * k], touched))
-        sides[2 * k + 1] = image_faces(surface, found[k], context.tolerance);
-      copies[k] = parts.maps_copies(surface, sides[2 * k], sides[2 * k + 1]) ? 1 : 0;
+      if(parts.whole_components(surface, sides[2 * k], touched)) {
+        sides[2 * k + 1] = k - begin < images.size() ? std::move(images[k - begin])
+                                                     : image_faces(surface, found[k], context.tolerance);
+        parts.copies[k] = parts.maps_onto_others(surface, touched, sides[2 * k + 1]) ? 1 : 0;
+      }
       return true;
     });
-    for(std::size_t k = begin; k < found.size(); ++k)
-      parts.copies[k] = copies[k];
     const std::size_t old = holders.size();
     for(std::size_t side = 2 * begin; side < sides.size(); ++side)
       for(std::size_t f : parts.copies[side / 2] ? sides[side] : std::vector<std::size_t>())
@@ -235,7 +244,7 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
   if(fresh == found.size())
     return false;
   parts.find_components(surface);
-  add_sides(fresh);
+  add_sides(fresh, {});
   bool new_copies = std::find(parts.copies.begin() + fresh, parts.copies.end(), 1) != parts.copies.end();
   for(int round = 0; round < 16 && found.size() < limit; ++round) {
     // inside[x]: the sides y that hold most markers of side x
@@ -244,16 +253,20 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
       if(!parts.copies[x / 2])
         continue;
       const std::vector<std::size_t> m = markers(x);
-      std::vector<std::size_t> hits(sides.size(), 0);
+      std::vector<std::uint32_t> hits; // the sides holding each marker
       for(std::size_t f : m) {
         auto range = std::equal_range(holders.begin(), holders.end(), std::make_pair(f, std::uint32_t(0)),
                                       [](const auto& u, const auto& v) { return u.first < v.first; });
         for(auto it = range.first; it != range.second; ++it)
-          ++hits[it->second];
+          hits.push_back(it->second);
       }
-      for(std::size_t y = 0; y < sides.size(); ++y)
-        if(y != x && !m.empty() && 2 * hits[y] >= m.size())
-          inside[x].push_back(y);
+      std::sort(hits.begin(), hits.end());
+      for(std::size_t i = 0, j = 0; i < hits.size(); i = j) {
+        for(j = i; j < hits.size() && hits[j] == hits[i]; ++j) {
+        }
+        if(hits[i] != x && 2 * (j - i) >= m.size())
+          inside[x].push_back(hits[i]);
+      }
     }
     // A symmetry whose two sides lie in those of a larger one (an accidental
     // partial similarity between two copies that a true symmetry maps
@@ -290,6 +303,7 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
     }
     parts.verified += distinct.size();
     std::vector<Symmetry> made(distinct.size());
+    std::vector<std::vector<std::size_t> > made_images(distinct.size());
     std::vector<char> kept(distinct.size(), 0);
     std::vector<std::size_t> slots(distinct.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
@@ -303,24 +317,30 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
       T = refine(surface, T, subset(region_points(surface, region), 250), with_scale, 3);
       region = grow_region(surface, T, seeds, context.tolerance);
       // only copies compose: a product must map whole parts too
-      kept[k] = context.measure(T, region, made[k]) && parts.maps_copies(surface, region, image_faces(surface, made[k], context.tolerance)) ? 1 : 0;
+      if(context.measure(T, region, made[k])) {
+        made_images[k] = image_faces(surface, made[k], context.tolerance);
+        kept[k] = parts.maps_copies(surface, made[k].region_faces, made_images[k]) ? 1 : 0;
+      }
       made[k].composed = true;
       made[k].votes = 0;
       return true;
     });
     fresh = found.size();
+    std::vector<std::vector<std::size_t> > images;
     for(std::size_t k = 0; k < made.size() && found.size() < limit; ++k) {
       if(kept[k] && !parts.known(context, found, made[k].matrix)) {
         bool duplicate = false; // of one added in this round
         for(std::size_t j = fresh; j < found.size() && !duplicate; ++j)
           duplicate = context.same(found[j].matrix, made[k].matrix);
-        if(!duplicate)
+        if(!duplicate) {
           found.push_back(std::move(made[k]));
+          images.push_back(std::move(made_images[k]));
+        }
       }
     }
     if(found.size() == fresh)
       break;
-    add_sides(fresh);
+    add_sides(fresh, std::move(images));
     new_copies = new_copies || found.size() > fresh;
     if(found.size() == fresh)
       break;

@@ -19,6 +19,19 @@ namespace CGAL {
 namespace Symmetry_detection {
 namespace internal {
 
+// Whether the mean of |D p| over the points is below `limit`. It is at least
+// |D mean(p)| (D is affine), which rejects most at the cost of one point.
+inline bool moves_less_than(const Eigen::Matrix4d& D, const std::vector<Eigen::Vector3d>& points,
+                            const Eigen::Vector3d& mean, double limit)
+{
+  if(points.empty() || (D * mean.homogeneous()).head<3>().norm() >= limit)
+    return false;
+  double d = 0;
+  for(const Eigen::Vector3d& p : points)
+    d += (D * p.homogeneous()).head<3>().norm();
+  return d < limit * static_cast<double>(points.size());
+}
+
 // What the extraction of a symmetry from a transformation and a region needs
 // of the input, and the two tests every extracted (or composed) symmetry
 // passes: `measure()` keeps a true symmetry with its fields filled, and
@@ -55,21 +68,12 @@ struct Extraction_context
   }
 
   // whether a and b (or b's inverse) move the probes by less than 2 tolerances
-  // apart on average. The mean of |(a - b) p| is at least |(a - b) mean(p)|
-  // (the map is affine), which rejects most pairs at the cost of one point.
+  // apart on average
   bool same(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) const { return same(a, b, b.inverse()); }
   bool same(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const Eigen::Matrix4d& b_inverse) const
   {
-    const double limit = 2. * tolerance * static_cast<double>(probes.size());
-    auto close = [&](const Eigen::Matrix4d& c) {
-      if(((a - c) * probe_mean.homogeneous()).head<3>().norm() * static_cast<double>(probes.size()) >= limit)
-        return false;
-      double d = 0;
-      for(const Eigen::Vector3d& p : probes)
-        d += ((a - c) * p.homogeneous()).head<3>().norm();
-      return d < limit;
-    };
-    return close(b) || close(b_inverse);
+    return moves_less_than(a - b, probes, probe_mean, 2. * tolerance) ||
+           moves_less_than(a - b_inverse, probes, probe_mean, 2. * tolerance);
   }
 
   // Fills `s` from T and its region, and whether it is a symmetry: it moves
