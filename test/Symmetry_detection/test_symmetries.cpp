@@ -469,6 +469,15 @@ TEST(DetectSymmetriesUnderNoise, MirrorPair)
   expect_recall_under_noise(scene, 1., 0.7, 109);
 }
 
+TEST(DetectSymmetriesUnderNoise, GearAtAQuarterEdge)
+{
+  // 18 teeth a few edges wide: the fits of face samples see teeth, not
+  // noise, and only the vertices' fits measure it (without them: no rotation
+  // found). At least 7 of its 9 distinct rotations, below the 0.9 asked of
+  // the other scenes.
+  expect_recall_under_noise(sd_test::gear_scene(18), 0.25, 7. / 9. - 1e-9, 7);
+}
+
 TEST(DetectSymmetriesUnderNoise, NoiseLevelIsMeasured)
 {
   // the measured noise level follows the added noise, and a clean mesh's

@@ -41,6 +41,35 @@ template <class T>
 struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval<const T&>().begin())> > : std::true_type {};
 
 // The positions and unit normals of a point range (point_map, normal_map).
+// The noise at the vertices of the mesh (`vertex_noise()`), measured at at
+// most 256 of them, evenly strided in the mesh's order (which moving the
+// mesh keeps), among all distinct vertex positions (`corners` holds those of
+// each triangle).
+template <class PolygonMesh, class VertexPointMap>
+double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm,
+                         const std::vector<std::array<Eigen::Vector3d, 3> >& corners, const Sampling_parameters& p,
+                         double scale)
+{
+  std::vector<Eigen::Vector3d> queries;
+  const std::size_t stride = (std::max<std::size_t>)(1, static_cast<std::size_t>(num_vertices(mesh)) / 256);
+  std::size_t k = 0;
+  for(auto v : vertices(mesh))
+    if(k++ % stride == 0) {
+      const auto& q = get(vpm, v);
+      queries.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    }
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(3 * corners.size());
+  for(const auto& triangle : corners)
+    positions.insert(positions.end(), triangle.begin(), triangle.end());
+  auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  std::sort(positions.begin(), positions.end(), less);
+  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  return vertex_noise(queries, positions, p, scale);
+}
+
 template <class PointRange, class NamedParameters>
 void point_set_coordinates(const PointRange& points, const NamedParameters& np, std::vector<Eigen::Vector3d>& positions,
                            std::vector<Eigen::Vector3d>& normals)
@@ -101,6 +130,13 @@ principal directions are unreliable.
   residual stays the noise's (a residual that grows by half over a doubling
   is a feature, which a larger fit would blur). On a clean mesh nothing
   changes; the neighbourhood used is `Sample_set::Noise::number_of_neighbors`.
+  The same test on jet fits to the mesh's vertices (for at most 256 of
+  them, on their nearest vertices, where those lie within 20% of the scale)
+  gives the level if it is larger (divided
+  by \f$ \sqrt 2 \f$: a point on a face interpolates its vertices' noise):
+  a surface whose features dominate the fits of face samples (a gear's
+  teeth) still shows its noise at its vertices, and the faceting of an exact
+  tessellation, whose vertices lie on the shape, is no noise there.
 - *Pruning* removes umbilic samples (\f$ |k_{min}| > \rho |k_{max}| \f$,
   Mitra et al. 2006), flat ones (\f$ \max |k| \cdot \mathrm{scale} < \phi \f$)
   and those whose fit is degenerate. Both tests are invariant under
@@ -228,7 +264,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   std::vector<Eigen::Vector3d> orientation(n_samples);
   for(std::size_t i = 0; i < n_samples; ++i)
     orientation[i] = triangles[drawn[i].face].normal;
-  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result);
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, mesh_vertex_noise(mesh, vpm, corners, p, result.scale));
   return result;
 }
 

@@ -141,7 +141,8 @@ inline Jet_fit fit_jet(const Sample& drawn, const Eigen::Vector3d& orientation, 
 // less than a quarter from n to 2n points is noise-dominated and its residual
 // on n points is its noise, another one's noise is taken as 0 (its residual
 // is the shape's). The level is the median over (at most 256 evenly strided)
-// drawn samples, so a clean surface with creases has none.
+// drawn samples, so a clean surface with creases has none, or a mesh's
+// `vertex_level` (`vertex_noise()`) over sqrt(2) if that is larger.
 //
 // Noise makes the curvatures of a small fit meaningless, so the
 // neighbourhood doubles (from `number_of_neighbors`, to at most 1024 points
@@ -152,7 +153,7 @@ inline Jet_fit fit_jet(const Sample& drawn, const Eigen::Vector3d& orientation, 
 // Both are functions of the surface, not of its placement or scale.
 inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
                                        const Jet_tree& tree, std::size_t support_size, const Sampling_parameters& p,
-                                       double scale)
+                                       double scale, double vertex_level = 0.)
 {
   std::vector<std::size_t> subset;
   for(std::size_t i = 0; i < drawn.size(); i += (std::max<std::size_t>)(1, drawn.size() / 256))
@@ -201,6 +202,9 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
     if(!std::isnan(level.residuals[k]) && !std::isnan(next.residuals[k]))
       sample_noise.push_back(next.residuals[k] <= 1.25 * level.residuals[k] ? level.residuals[k] : 0.);
   noise.level = sample_noise.empty() ? 0. : median(sample_noise);
+  // a mesh's vertex noise, if larger: points drawn on a face interpolate its
+  // vertices' noise, by 1/sqrt(2) on average
+  noise.level = (std::max)(noise.level, vertex_level / std::sqrt(2.));
   // the part of a fit's curvature error that is noise (the rest is the
   // shape's, the same on symmetric parts)
   auto curvature_noise = [&](const Level& l) {
@@ -222,16 +226,60 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
   return noise;
 }
 
+// The noise of a mesh's vertices: `measure_noise()`'s two-scale test on jet
+// fits to the nearest vertices of each of `queries` (at most 256 of them),
+// the median residual of the noise-dominated ones (0 for the others). An
+// exactly tessellated surface has its vertices on the smooth shape, so its
+// faceting, which points drawn on its faces see as noise, is not; and
+// features (teeth, creases) that dominate the fits of a face sampling at low
+// noise leave most vertices' fits noise-dominated. Only local fits count:
+// on a coarse mesh (a few hundred vertices) 2n vertices span a good part of
+// the shape, whose departure from a quadric then barely grows, so a fit
+// whose neighbourhood's radius exceeds 20% of the scale counts as 0 (median
+// radii: noisy test scenes' vertex fits 5% to 13% of it, clean coarse meshes
+// of CGAL's data set 20% to 126%; none of its 138 meshes gets a noise level
+// it did not have). `positions` are
+// those of all vertices, once each (a triangle soup repeats them). 0 where
+// no fit holds.
+inline double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>& positions,
+                           const Sampling_parameters& p, double scale)
+{
+  const std::size_t n = p.n_neighbors;
+  if(positions.size() <= 2 * n)
+    return 0.;
+  std::vector<Jet_point> points;
+  points.reserve(positions.size());
+  for(const Eigen::Vector3d& q : positions)
+    points.push_back(to_jet_point(q));
+  Jet_tree tree(points.begin(), points.end());
+  tree.build();
+  std::vector<double> noise;
+  for(const Eigen::Vector3d& q : queries) {
+    Sample s;
+    s.point = q;
+    // the orientation only signs the normal, which the residual does not see
+    const Jet_fit small = fit_jet(s, Eigen::Vector3d::UnitZ(), tree, n, p);
+    const Jet_fit large = fit_jet(s, Eigen::Vector3d::UnitZ(), tree, 2 * n, p);
+    const bool local = large.radius2 <= std::pow(0.2 * scale, 2);
+    if(small.ok && large.ok)
+      noise.push_back(local && large.residual <= 1.25 * small.residual ? small.residual : 0.);
+  }
+  if(noise.empty())
+    return 0.;
+  std::nth_element(noise.begin(), noise.begin() + noise.size() / 2, noise.end());
+  return noise[noise.size() / 2];
+}
+
 // Fits a jet at each drawn sample on its nearest support points (as many as
 // `measure_noise()` found), orients it like `orientation[i]` (the input's
 // normal there), and keeps the samples that are neither flat, umbilic nor
 // degenerate in `result` (whose scale must be set), in drawing order.
 template <class ConcurrencyTag>
 void fit_frames(std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation, const Jet_tree& tree,
-                const Sampling_parameters& p, Sample_set& result)
+                const Sampling_parameters& p, Sample_set& result, double vertex_level = 0.)
 {
   enum Status { KEPT, UMBILIC, FLAT, DEGENERATE };
-  result.noise = measure_noise(drawn, orientation, tree, result.support.size(), p, result.scale);
+  result.noise = measure_noise(drawn, orientation, tree, result.support.size(), p, result.scale, vertex_level);
   std::vector<int> status(drawn.size(), DEGENERATE);
   std::vector<std::size_t> indices(drawn.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
