@@ -217,8 +217,8 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   const bool noisy = noise_sets_tolerance(samples);
   double floor = std::numeric_limits<double>::infinity();
   bool cancelled = false;
-  // the next chunk of `modes` from `next` on: whether it (or the products it
-  // makes) found a new map of copies
+  // extracts the next chunk of `list` from `next` on (advancing it): whether
+  // it (or the products it makes) found a new map of copies
   auto extract_chunk = [&](const std::vector<Cluster>& list, std::size_t& next) {
     std::vector<std::size_t> picked;
     for(; next < list.size() && picked.size() < chunk; ++next) {

@@ -43,25 +43,19 @@ struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval
 // The positions and unit normals of a point range (point_map, normal_map).
 // The noise at the vertices of the mesh (`vertex_noise()`), measured at at
 // most 256 of them, evenly strided in the mesh's order (which moving the
-// mesh keeps), among all distinct vertex positions (`corners` holds those of
-// each triangle).
+// mesh keeps), among all distinct vertex positions (a triangle soup repeats
+// them).
 template <class PolygonMesh, class VertexPointMap>
-double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm,
-                         const std::vector<std::array<Eigen::Vector3d, 3> >& corners, const Sampling_parameters& p,
-                         double scale)
+double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm, const Sampling_parameters& p, double scale)
 {
-  std::vector<Eigen::Vector3d> queries;
+  std::vector<Eigen::Vector3d> queries, positions;
   const std::size_t stride = (std::max<std::size_t>)(1, static_cast<std::size_t>(num_vertices(mesh)) / 256);
-  std::size_t k = 0;
-  for(auto v : vertices(mesh))
-    if(k++ % stride == 0) {
-      const auto& q = get(vpm, v);
-      queries.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-    }
-  std::vector<Eigen::Vector3d> positions;
-  positions.reserve(3 * corners.size());
-  for(const auto& triangle : corners)
-    positions.insert(positions.end(), triangle.begin(), triangle.end());
+  for(auto v : vertices(mesh)) {
+    const auto& q = get(vpm, v);
+    positions.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    if((positions.size() - 1) % stride == 0)
+      queries.push_back(positions.back());
+  }
   auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
   };
@@ -264,7 +258,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   std::vector<Eigen::Vector3d> orientation(n_samples);
   for(std::size_t i = 0; i < n_samples; ++i)
     orientation[i] = triangles[drawn[i].face].normal;
-  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, mesh_vertex_noise(mesh, vpm, corners, p, result.scale));
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, mesh_vertex_noise(mesh, vpm, p, result.scale));
   return result;
 }
 
