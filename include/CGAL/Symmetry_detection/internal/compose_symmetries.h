@@ -261,11 +261,11 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
           hits.push_back(it->second);
       }
       std::sort(hits.begin(), hits.end());
-      for(std::size_t i = 0, j = 0; i < hits.size(); i = j) {
-        for(j = i; j < hits.size() && hits[j] == hits[i]; ++j) {
-        }
-        if(hits[i] != x && 2 * (j - i) >= m.size())
-          inside[x].push_back(hits[i]);
+      for(auto it = hits.begin(); it != hits.end();) {
+        const auto run_end = std::upper_bound(it, hits.end(), *it);
+        if(*it != x && 2 * static_cast<std::size_t>(run_end - it) >= m.size())
+          inside[x].push_back(*it);
+        it = run_end;
       }
     }
     // A symmetry whose two sides lie in those of a larger one (an accidental

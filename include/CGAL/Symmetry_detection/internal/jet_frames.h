@@ -133,6 +133,22 @@ inline Jet_fit fit_jet(const Sample& drawn, const Eigen::Vector3d& orientation, 
   return fit;
 }
 
+// The median of v (the upper one of an even count), 0 if v is empty.
+inline double median_of(std::vector<double> v)
+{
+  if(v.empty())
+    return 0.;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The noise a fit shows: its residual on n points if that grows by less than
+// a quarter on 2n (noise-dominated), else 0 (the shape's departure).
+inline double noise_of_fits(double residual_n, double residual_2n)
+{
+  return residual_2n <= 1.25 * residual_n ? residual_n : 0.;
+}
+
 // The noise of the surface and the neighbourhood that withstands it.
 //
 // The residual of a jet fit is noise plus the shape's departure from a
@@ -158,10 +174,7 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
   std::vector<std::size_t> subset;
   for(std::size_t i = 0; i < drawn.size(); i += (std::max<std::size_t>)(1, drawn.size() / 256))
     subset.push_back(i);
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
+  auto median = median_of;
   struct Level
   {
     std::size_t n;
@@ -200,8 +213,8 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
   std::vector<double> sample_noise;
   for(std::size_t k = 0; k < subset.size(); ++k)
     if(!std::isnan(level.residuals[k]) && !std::isnan(next.residuals[k]))
-      sample_noise.push_back(next.residuals[k] <= 1.25 * level.residuals[k] ? level.residuals[k] : 0.);
-  noise.level = sample_noise.empty() ? 0. : median(sample_noise);
+      sample_noise.push_back(noise_of_fits(level.residuals[k], next.residuals[k]));
+  noise.level = median(sample_noise);
   // a mesh's vertex noise, if larger: points drawn on a face interpolate its
   // vertices' noise, by 1/sqrt(2) on average
   noise.level = (std::max)(noise.level, vertex_level / std::sqrt(2.));
@@ -262,12 +275,9 @@ inline double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const st
     const Jet_fit large = fit_jet(s, Eigen::Vector3d::UnitZ(), tree, 2 * n, p);
     const bool local = large.radius2 <= std::pow(0.2 * scale, 2);
     if(small.ok && large.ok)
-      noise.push_back(local && large.residual <= 1.25 * small.residual ? small.residual : 0.);
+      noise.push_back(local ? noise_of_fits(small.residual, large.residual) : 0.);
   }
-  if(noise.empty())
-    return 0.;
-  std::nth_element(noise.begin(), noise.begin() + noise.size() / 2, noise.end());
-  return noise[noise.size() / 2];
+  return median_of(noise);
 }
 
 // Fits a jet at each drawn sample on its nearest support points (as many as
