@@ -117,7 +117,7 @@ inline Mesh copies(const Mesh& shape, const std::vector<Eigen::Matrix4d>& placem
   Mesh m;
   for(const Eigen::Matrix4d& A : placements) {
     const Mesh t = transformed(shape, A);
-    std::vector<Mesh::Vertex_index> map(t.number_of_vertices());
+    std::vector<Mesh::Vertex_index> map(t.num_vertices()); // indices span removed vertices too (remeshed shapes)
     for(auto v : t.vertices())
       map[v] = m.add_vertex(t.point(v));
     for(auto f : t.faces()) {
