@@ -40,7 +40,6 @@ struct is_point_range : std::false_type {};
 template <class T>
 struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval<const T&>().begin())> > : std::true_type {};
 
-// The positions and unit normals of a point range (point_map, normal_map).
 // The noise at the vertices of the mesh (`vertex_noise()`), measured at at
 // most 256 of them, evenly strided in the mesh's order (which moving the
 // mesh keeps), among all distinct vertex positions (a triangle soup repeats
@@ -64,6 +63,7 @@ double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm, con
   return vertex_noise(queries, positions, p, scale);
 }
 
+// The positions and unit normals of a point range (point_map, normal_map).
 template <class PointRange, class NamedParameters>
 void point_set_coordinates(const PointRange& points, const NamedParameters& np, std::vector<Eigen::Vector3d>& positions,
                            std::vector<Eigen::Vector3d>& normals)

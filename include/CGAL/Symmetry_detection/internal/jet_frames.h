@@ -251,9 +251,8 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
 // whose neighbourhood's radius exceeds 20% of the scale counts as 0 (median
 // radii: noisy test scenes' vertex fits 5% to 13% of it, clean coarse meshes
 // of CGAL's data set 20% to 126%; none of its 138 meshes gets a noise level
-// it did not have). `positions` are
-// those of all vertices, once each (a triangle soup repeats them). 0 where
-// no fit holds.
+// it did not have). `positions` are those of all vertices, once each (a
+// triangle soup repeats them). 0 where no fit holds.
 inline double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>& positions,
                            const Sampling_parameters& p, double scale)
 {
