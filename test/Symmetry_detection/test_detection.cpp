@@ -14,9 +14,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <string>
 
 namespace SD = CGAL::Symmetry_detection;
@@ -421,4 +423,91 @@ TEST(ClusterTransformations, InvariantUnderSimilaritiesAndThreadCount)
     EXPECT_LE(std::min((rotated - b[k].center).norm(), (rotated + b[k].center).norm()), 1e-6 * (1 + rotated.norm()))
         << "cluster " << k;
   }
+}
+
+TEST(ClusterTransformations, VoteIndexReportsEachVoteOnceAndStridesDenseBalls)
+{
+  // votes around the origin, so that a ball and its mirror ball through 0 overlap
+  sd_test::Random rnd(41);
+  std::vector<Eigen::Matrix<double, 7, 1> > logs(20000);
+  for(auto& l : logs) {
+    l.head<3>() = rnd.in_ball(0.3);
+    l.segment<3>(3) = rnd.in_ball(1.);
+    l[6] = rnd.uniform(-0.1, 0.1);
+  }
+  std::vector<std::size_t> ids(logs.size());
+  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  const double alpha = 1, gamma = 2;
+  const std::size_t cap = 500;
+  const SD::internal::Vote_index index(logs, ids, alpha, gamma, cap);
+  auto in_ball = [&](const Eigen::Matrix<double, 7, 1>& x, std::size_t id, double r) {
+    const SD::Adjoint_invariant_metric<> m(alpha, 1., gamma);
+    return std::min(m.lower_bound(x - logs[id]), m.lower_bound(x + logs[id])) <= r * r;
+  };
+  for(double r : {0.05, 0.1, 0.15, 0.3}) {
+    Eigen::Matrix<double, 7, 1> x = logs[7];
+    x.head<3>() *= 0.1; // near 0: both balls meet
+    std::size_t truth = 0;
+    for(std::size_t id : ids)
+      truth += in_ball(x, id, r);
+    // from the finest level, and from the coarsest one (a climb's last level)
+    for(std::size_t start : {std::size_t(0), index.levels.size() - 1}) {
+      double weight = 0;
+      std::size_t level = start;
+      const std::vector<std::size_t> found = index.near(x, r, weight, level);
+      EXPECT_EQ(weight, double(std::size_t(1) << (2 * level)));
+      for(std::size_t id : found)
+        EXPECT_TRUE(in_ball(x, id, r * (1 + 1e-12)));
+      std::vector<std::size_t> unique = found;
+      std::sort(unique.begin(), unique.end());
+      unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+      EXPECT_EQ(unique.size(), found.size()) << "a vote in both balls is reported once";
+      if(truth <= cap) {
+        EXPECT_EQ(weight, 1.);
+        EXPECT_EQ(found.size(), truth) << "radius " << r;
+      } else {
+        // a strided subset: at most cap votes, each standing for `weight`
+        EXPECT_GT(weight, 1.);
+        EXPECT_LE(found.size(), cap);
+        EXPECT_NEAR(weight * found.size(), double(truth), 0.2 * truth) << "radius " << r;
+      }
+    }
+  }
+}
+
+TEST(ClusterTransformations, ContinuumOfNearSymmetriesIsBoundedAndKeepsTheTrueMode)
+{
+  // A flat-like continuum: 150,000 votes of one noisy rotation whose
+  // translations spread across its axis, where the metric barely separates
+  // them, so every kernel ball holds nearly all of them (without a cap on a
+  // ball's votes, the 200 seeds' climbs would evaluate about 2 10^9 kernels);
+  // and a true symmetry of 400 votes
+  sd_test::Random rnd(43);
+  SD::Transformation_cloud cloud;
+  cloud.normalization = Eigen::Matrix4d::Identity();
+  auto vote = [&](const Eigen::Vector3d& omega, const Eigen::Vector3d& u, double s) {
+    SD::Transformation t;
+    t.matrix = Eigen::Matrix4d::Identity();
+    t.log << omega, u, s;
+    cloud.transformations.push_back(t);
+  };
+  const Eigen::Vector3d axis(0, 0, 0.5), true_omega(0.9, 0.3, 0.), true_u(0.2, -0.4, 0.3);
+  for(int k = 0; k < 150000; ++k)
+    vote(axis + 0.02 * rnd.in_ball(1.), Eigen::Vector3d(rnd.uniform(-1, 1), rnd.uniform(-1, 1), 0.), 0.02 * rnd.uniform(-1, 1));
+  for(int k = 0; k < 400; ++k)
+    vote(true_omega + 0.01 * rnd.in_ball(1.), true_u + 0.01 * rnd.in_ball(1.), 0.);
+  const SD::Adjoint_invariant_metric<> metric(1., 1., 1., 0.02);
+  const auto seq = SD::cluster_transformations(cloud, SDP::number_of_seeds(200), metric);
+  const auto par = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud, SDP::number_of_seeds(200), metric);
+  ASSERT_EQ(seq.size(), par.size());
+  for(std::size_t k = 0; k < seq.size(); ++k)
+    ASSERT_EQ(seq[k].members, par[k].members);
+  Eigen::Matrix<double, 7, 1> truth;
+  truth << true_omega, true_u, 0.;
+  std::size_t best = seq.size();
+  for(std::size_t k = 0; k < seq.size(); ++k)
+    if(metric.inverse_aware_distance(seq[k].center, truth) < 1e-3 && best == seq.size())
+      best = k;
+  ASSERT_LT(best, seq.size()) << "the true mode is found";
+  EXPECT_GE(seq[best].members.size(), 360u) << "and keeps its votes";
 }

@@ -20,6 +20,9 @@
 #include <array>
 #include <map>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -48,12 +51,16 @@ struct Cluster
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// k-d tree over (sqrt(alpha) omega, sqrt(gamma) s), the part of a vote that
+// k-d trees over (sqrt(alpha) omega, sqrt(gamma) s), the part of a vote that
 // the lower bound alpha |omega|^2 + gamma s^2 <= |d|_A sees: a ball of radius
 // r around a vote's image holds every vote within |d|_A <= r^2 of it, and
 // the ball around the image of -d its inverse orientations. The scale is
 // part of the key because the curvature ratio spreads the votes of flat and
 // cylindrical parts along s (CAD models: three quarters of the candidates).
+// Level k holds every 4^k-th vote, so that a ball holding many votes (a
+// continuum of near-symmetries: a flat, a cylinder, a wavy sheet, where the
+// metric does not separate translations across the rotation's axis) is
+// answered from an evenly strided subset of at most `cap` of them.
 struct Vote_index
 {
   struct Key
@@ -70,8 +77,30 @@ struct Vote_index
   typedef CGAL::Search_traits<double, Key, const double*, Construct_iterator, CGAL::Dimension_tag<4> > Traits;
   typedef CGAL::Kd_tree<Traits> Tree;
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
-  Tree tree;
+  // an output iterator that hands each reported key to f
+  template <class F>
+  struct Visitor
+  {
+    typedef std::output_iterator_tag iterator_category;
+    typedef void value_type;
+    typedef void difference_type;
+    typedef void pointer;
+    typedef void reference;
+    const F* f;
+    Visitor& operator*() { return *this; }
+    Visitor& operator++() { return *this; }
+    Visitor operator++(int) { return *this; }
+    Visitor& operator=(const Key& k)
+    {
+      (*f)(k);
+      return *this;
+    }
+  };
+  template <class F>
+  static Visitor<F> visitor(const F& f) { return Visitor<F>{&f}; }
+  std::vector<std::unique_ptr<Tree> > levels;
   double sqrt_alpha, sqrt_gamma;
+  std::size_t cap;
 
   template <class Log>
   Key key(const Log& l, double sign, std::size_t id) const
@@ -80,30 +109,86 @@ struct Vote_index
   }
 
   template <class Logs>
-  Vote_index(const Logs& logs, const std::vector<std::size_t>& ids, double alpha, double gamma)
-    : sqrt_alpha(std::sqrt(alpha)), sqrt_gamma(std::sqrt(gamma))
+  Vote_index(const Logs& logs, const std::vector<std::size_t>& ids, double alpha, double gamma,
+             std::size_t cap = (std::numeric_limits<std::size_t>::max)())
+    : sqrt_alpha(std::sqrt(alpha)), sqrt_gamma(std::sqrt(gamma)), cap(cap)
   {
-    std::vector<Key> keys;
-    keys.reserve(ids.size());
-    for(std::size_t id : ids)
-      keys.push_back(key(logs[id], 1., id));
-    tree.insert(keys.begin(), keys.end());
-    tree.build();
+    for(std::size_t stride = 1;; stride *= 4) {
+      std::vector<Key> keys;
+      for(std::size_t k = 0; k < ids.size(); k += stride)
+        keys.push_back(key(logs[ids[k]], 1., ids[k]));
+      levels.push_back(std::make_unique<Tree>(keys.begin(), keys.end()));
+      levels.back()->build();
+      if(keys.size() <= cap)
+        break;
+    }
   }
 
-  // ids of the votes whose lower bound to x or -x is within radius^2 (sorted, unique)
+  // Calls f(id) for the votes of level `level` whose lower bound to x or -x
+  // is within radius^2, each once; returns how many.
+  template <class Log, class F>
+  std::size_t visit(const Log& x, double radius, std::size_t level, const F& f) const
+  {
+    const Key plus = key(x, 1., 0), minus = key(x, -1., 0);
+    const double r2 = radius * radius;
+    std::size_t count = 0;
+    const auto in_plus = [&](const Key& k) {
+      ++count;
+      f(k.id);
+    };
+    const auto in_minus = [&](const Key& k) {
+      double d = 0; // in both balls: reported already
+      for(int i = 0; i < 4; ++i)
+        d += CGAL::square(k.x[i] - plus.x[i]);
+      if(d > r2) {
+        ++count;
+        f(k.id);
+      }
+    };
+    levels[level]->search(visitor(in_plus), Sphere(plus, radius, 0.));
+    levels[level]->search(visitor(in_minus), Sphere(minus, radius, 0.));
+    return count;
+  }
+
+  // ids of the votes whose lower bound to x or -x is within radius^2, from
+  // the finest level that holds at most `cap` of them; `weight` receives the
+  // level's stride (each id stands for that many votes). The search starts
+  // at `level` and leaves there the level used: a climb's next query is
+  // near its last one, so it counts about `cap` votes, not the whole ball.
+  template <class Log>
+  std::vector<std::size_t> near(const Log& x, double radius, double& weight, std::size_t& level) const
+  {
+    std::vector<std::size_t> ids, finer;
+    auto collect = [&](std::size_t l, std::vector<std::size_t>& out) {
+      out.clear();
+      return visit(x, radius, l, [&](std::size_t id) {
+        if(out.size() < cap)
+          out.push_back(id);
+      });
+    };
+    level = (std::min)(level, levels.size() - 1);
+    std::size_t count = collect(level, ids);
+    while(count > cap) // the coarsest level holds at most cap votes
+      count = collect(++level, ids);
+    while(level > 0 && 4 * count <= cap) {
+      const std::size_t finer_count = collect(level - 1, finer);
+      if(finer_count > cap)
+        break;
+      --level;
+      count = finer_count;
+      ids.swap(finer);
+    }
+    weight = static_cast<double>(std::size_t(1) << (2 * level));
+    return ids;
+  }
+
+  // all ids of the votes whose lower bound to x or -x is within radius^2
+  // (an index built without a cap)
   template <class Log>
   std::vector<std::size_t> near(const Log& x, double radius) const
   {
-    std::vector<Key> found;
-    for(int sign = 1; sign >= -1; sign -= 2)
-      tree.search(std::back_inserter(found), Sphere(key(x, sign, 0), radius, 0.));
     std::vector<std::size_t> ids;
-    ids.reserve(found.size());
-    for(const Key& k : found)
-      ids.push_back(k.id);
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    visit(x, radius, 0, [&](std::size_t id) { ids.push_back(id); });
     return ids;
   }
 };
@@ -184,6 +269,63 @@ std::vector<std::size_t> densest_votes(const Logs& logs, const std::vector<std::
   return picked;
 }
 
+// At most this many votes answer a kernel query; a ball that holds more is
+// answered from an evenly strided subset, each vote weighted by the stride.
+// It bounds the work on continua of near-symmetries and rarely acts
+// elsewhere: 1% of fandisk's queries hold more than 1,000 votes, 99% of
+// blade.off's (flat parts).
+constexpr std::size_t ball_cap = 1024;
+
+// Climbs every x[s] to its mode by mean shift (`shift` returns the next
+// point and the density at the current one, and keeps the climb's level of
+// the vote index, see `Vote_index::near()`), a few steps at a time for all
+// climbs. A climb ends when it moves less than 0.001 sigma (converged), or
+// after 100 steps; after each round a climb within 0.1 sigma of a converged
+// one ends there and takes its mode: the seeds of a dense region share the
+// long way up to it, and walk it once. Rounds make the result independent of
+// the order in which climbs run.
+template <class ConcurrencyTag, class Log, class Shift, class Metric>
+void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift, const Metric& metric, double sigma2)
+{
+  const std::size_t n = x.size(), steps_per_round = 4;
+  std::vector<std::size_t> leader(n, n), active(n), level(n, 0);
+  std::vector<int> steps(n, 0);
+  std::vector<char> converged(n, 0);
+  std::iota(active.begin(), active.end(), std::size_t(0));
+  while(!active.empty()) {
+    CGAL::for_each<ConcurrencyTag>(active, [&](std::size_t s) {
+      for(std::size_t k = 0; k < steps_per_round && !converged[s] && steps[s] < 100; ++k, ++steps[s]) {
+        const Log next = shift(x[s], density[s], level[s]);
+        converged[s] = metric.inverse_aware_distance(next, x[s]) < 1e-6 * sigma2;
+        x[s] = next;
+      }
+      return true;
+    });
+    std::vector<std::size_t> modes, still;
+    for(std::size_t s = 0; s < n; ++s)
+      if(converged[s] && leader[s] == n)
+        modes.push_back(s);
+    const Vote_index at(x, modes, metric.alpha(), metric.gamma());
+    for(std::size_t s : active) {
+      if(converged[s] || steps[s] >= 100)
+        continue;
+      for(std::size_t t : at.near(x[s], 0.1 * std::sqrt(sigma2)))
+        if(metric.inverse_aware_distance(x[s], x[t]) < 0.01 * sigma2) {
+          leader[s] = t;
+          break;
+        }
+      if(leader[s] == n)
+        still.push_back(s);
+    }
+    active.swap(still);
+  }
+  for(std::size_t s = 0; s < n; ++s)
+    if(leader[s] != n) {
+      x[s] = x[leader[s]];
+      density[s] = density[leader[s]];
+    }
+}
+
 // The modes of the votes `subset` (indices into the cloud's votes) for the
 // kernel size sigma, as documented for `cluster_transformations()`; members
 // index the cloud's votes.
@@ -214,7 +356,7 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
     const std::size_t stride = (ids.size() + 99999) / 100000;
     for(std::size_t k = 0; k < ids.size(); k += stride)
       climb_ids.push_back(ids[k]);
-    const internal::Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma());
+    const internal::Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma(), ball_cap);
 
     // the vote y or -y, whichever is nearer to x, and its distance
     auto oriented = [&](const Log& x, const Log& y, double& d) {
@@ -222,12 +364,11 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
       d = (std::min)(dp, dm);
       return dp <= dm ? y : Log(-y);
     };
-    auto shift = [&](const Log& x, double& density) {
+    auto shift = [&](const Log& x, double& density, std::size_t& level) {
       Log mean = Log::Zero();
       density = 0;
-      for(std::size_t id : index.near(x, 3. * sigma)) {
-        if((std::min)(metric.lower_bound(x - logs[id]), metric.lower_bound(x + logs[id])) > reach2)
-          continue;
+      double weight;
+      for(std::size_t id : index.near(x, 3. * sigma, weight, level)) {
         double d;
         const Log y = oriented(x, logs[id], d);
         if(d > reach2)
@@ -236,7 +377,9 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
         mean += w * y;
         density += w;
       }
-      return density > 0 ? Log(mean / density) : x;
+      const Log next = density > 0 ? Log(mean / density) : x;
+      density *= weight;
+      return next;
     };
 
     // seeds from the densest cells of a grid of size 2 sigma over invariant
@@ -251,30 +394,18 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
         logs, climb_ids, metric, sigma2, 5 * n_seeds, (std::max<std::size_t>)(1, n_seeds / 8),
         [&](const Log& x) {
           double density;
-          shift(x, density);
+          std::size_t level = 0;
+          shift(x, density, level);
           return density;
         });
     seeds.insert(seeds.end(), dense.begin(), dense.end());
     std::sort(seeds.begin(), seeds.end());
     seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
     std::vector<Log> modes(seeds.size());
+    for(std::size_t s = 0; s < seeds.size(); ++s)
+      modes[s] = logs[seeds[s]];
     std::vector<double> densities(seeds.size(), 0.);
-    std::vector<std::size_t> slots(seeds.size());
-    std::iota(slots.begin(), slots.end(), std::size_t(0));
-    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t s) {
-      Log x = logs[seeds[s]];
-      double density = 0;
-      for(int it = 0; it < 100; ++it) {
-        const Log next = shift(x, density);
-        const double moved = metric.inverse_aware_distance(next, x);
-        x = next;
-        if(moved < 1e-6 * sigma2) // 0.001 sigma: modes within sigma merge
-          break;
-      }
-      modes[s] = x;
-      densities[s] = density;
-      return true;
-    });
+    internal::climb<ConcurrencyTag>(modes, densities, shift, metric, sigma2);
 
     // merge modes closer than sigma, densest first (deterministic order)
     std::vector<std::size_t> by_density(seeds.size());
@@ -359,10 +490,16 @@ identity are dropped (nearby samples of one part vote for it), and every vote
 joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
 and scale parts, which holds exactly the votes that pass the lower bound
 \f$ \alpha|\omega|^2 + \gamma s^2 \le 9\sigma^2 \f$, before any exact
-distance, so no pass is quadratic in the number of votes (except among
-pure translations, whose rotation and scale parts coincide). A climb stops
-when the mode moves less than \f$ 0.001\sigma \f$. Direct and
-mirrored votes are clustered separately. Clusters are sorted by votes.
+distance. The work is bounded by the number of votes, not by their density:
+where that bound holds more than 1,024 of them (a continuum of
+near-symmetries, e.g. the translations of a flat part or a cylinder, which
+the metric does not separate across the rotation's axis), the kernel sum is
+taken over an evenly strided subset of at most 1,024, each vote weighted by
+the stride. A climb stops when the mode moves less than
+\f$ 0.001\sigma \f$ or after 100 steps; climbs run in rounds of 4 steps,
+and after each round a climb within \f$ 0.1\sigma \f$ of a converged one
+takes its mode. Direct and mirrored votes are clustered separately.
+Clusters are sorted by votes.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
