@@ -440,8 +440,8 @@ TEST(ClusterTransformations, VoteIndexReportsEachVoteOnceAndStridesDenseBalls)
   const double alpha = 1, gamma = 2;
   const std::size_t cap = 500;
   const SD::internal::Vote_index index(logs, ids, alpha, gamma, cap);
+  const SD::Adjoint_invariant_metric<> m(alpha, 1., gamma);
   auto in_ball = [&](const Eigen::Matrix<double, 7, 1>& x, std::size_t id, double r) {
-    const SD::Adjoint_invariant_metric<> m(alpha, 1., gamma);
     return std::min(m.lower_bound(x - logs[id]), m.lower_bound(x + logs[id])) <= r * r;
   };
   for(double r : {0.05, 0.1, 0.15, 0.3}) {

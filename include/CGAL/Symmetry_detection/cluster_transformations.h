@@ -16,11 +16,13 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
+
 #include <algorithm>
 #include <array>
 #include <map>
 #include <cmath>
-#include <iterator>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -77,27 +79,6 @@ struct Vote_index
   typedef CGAL::Search_traits<double, Key, const double*, Construct_iterator, CGAL::Dimension_tag<4> > Traits;
   typedef CGAL::Kd_tree<Traits> Tree;
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
-  // an output iterator that hands each reported key to f
-  template <class F>
-  struct Visitor
-  {
-    typedef std::output_iterator_tag iterator_category;
-    typedef void value_type;
-    typedef void difference_type;
-    typedef void pointer;
-    typedef void reference;
-    const F* f;
-    Visitor& operator*() { return *this; }
-    Visitor& operator++() { return *this; }
-    Visitor operator++(int) { return *this; }
-    Visitor& operator=(const Key& k)
-    {
-      (*f)(k);
-      return *this;
-    }
-  };
-  template <class F>
-  static Visitor<F> visitor(const F& f) { return Visitor<F>{&f}; }
   std::vector<std::unique_ptr<Tree> > levels;
   double sqrt_alpha, sqrt_gamma;
   std::size_t cap;
@@ -145,8 +126,9 @@ struct Vote_index
         f(k.id);
       }
     };
-    levels[level]->search(visitor(in_plus), Sphere(plus, radius, 0.));
-    levels[level]->search(visitor(in_minus), Sphere(minus, radius, 0.));
+    // (a reference: the tree assigns its output iterator, lambdas are not assignable)
+    levels[level]->search(boost::make_function_output_iterator(std::cref(in_plus)), Sphere(plus, radius, 0.));
+    levels[level]->search(boost::make_function_output_iterator(std::cref(in_minus)), Sphere(minus, radius, 0.));
     return count;
   }
 
