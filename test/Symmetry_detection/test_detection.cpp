@@ -5,6 +5,7 @@
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/internal/surface_cells.h>
 
 #include "scenes.h"
 #include "test_util.h"
@@ -510,4 +511,40 @@ TEST(ClusterTransformations, ContinuumOfNearSymmetriesIsBoundedAndKeepsTheTrueMo
       best = k;
   ASSERT_LT(best, seq.size()) << "the true mode is found";
   EXPECT_GE(seq[best].members.size(), 360u) << "and keeps its votes";
+}
+
+TEST(SurfaceCells, CoverTheSurfaceOnceAndResolveRegionsLikeTheFineGrowth)
+{
+  // A torus of 160,000 faces with a bump: a turn about its axis maps it onto
+  // itself except at the bump and where the bump lands, so a region's border
+  // crosses cells
+  const Mesh m = sd_test::parametric_torus(400, 200, [](double u, double v) {
+    const double d2 = std::pow(std::remainder(u, 2 * M_PI), 2) + std::pow(std::remainder(v - 1., 2 * M_PI), 2);
+    const double r = 0.6 * (1. + 0.4 * std::exp(-d2 / 0.05));
+    return Eigen::Vector3d((2. + r * std::cos(v)) * std::cos(u), (2. + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+  });
+  const SD::internal::Surface_index fine(m, get(CGAL::vertex_point, m));
+  const SD::internal::Surface_cells<SD::internal::Surface_index> cells(fine, 4096);
+  ASSERT_LE(cells.number_of_faces(), 2u * 4096u);
+  ASSERT_GE(cells.number_of_faces(), 3600u);
+  double area = 0;
+  for(std::size_t c = 0; c < cells.number_of_faces(); ++c)
+    area += cells.area(c);
+  EXPECT_NEAR(area, fine.total_area(), 1e-9 * fine.total_area()) << "each face in one cell";
+
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(1., Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double tolerance = 0.01;
+  const std::size_t seed = 2 * 200 * 200; // at u = pi, far from the bump
+  const std::vector<std::size_t> by_faces = SD::internal::grow_region(fine, T, {seed}, tolerance);
+  const std::vector<std::size_t> by_cells = cells.resolve(
+      T, SD::internal::grow_region(cells, T, {cells.element_of(seed)}, tolerance), tolerance);
+  const double fine_area = SD::internal::area_of(fine, by_faces);
+  ASSERT_LT(fine_area, 0.97 * fine.total_area()) << "the bump is not mapped";
+  ASSERT_GT(fine_area, 0.8 * fine.total_area());
+  std::vector<std::size_t> differ;
+  std::set_symmetric_difference(by_faces.begin(), by_faces.end(), by_cells.begin(), by_cells.end(),
+                                std::back_inserter(differ));
+  EXPECT_LT(SD::internal::area_of(fine, differ), 0.002 * fine_area);
+  EXPECT_TRUE(std::is_sorted(by_cells.begin(), by_cells.end()));
 }

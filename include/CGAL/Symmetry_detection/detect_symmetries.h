@@ -12,6 +12,7 @@
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/internal/compose_symmetries.h>
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
+#include <CGAL/Symmetry_detection/internal/surface_cells.h>
 
 #include <CGAL/for_each.h>
 
@@ -75,75 +76,22 @@ inline bool noise_sets_tolerance(const Sample_set& samples)
 // on a clean one, whose noise level is below its elements' size).
 inline double normal_smoothing_radius(double noise_level) { return 10. * noise_level; }
 
-// The pipeline after sampling, for meshes and point sets alike: `sample`
-// returns the Sample_set, `make_surface()` the surface the extraction works
-// on (Surface_index or Point_set_index).
-template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class OutputIterator, class NamedParameters>
-OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, OutputIterator out,
-                                 const NamedParameters& np, Detection_statistics* statistics)
+// The extraction of the modes of `clusters` on `surface` (a Surface_index,
+// a Point_set_index, or Surface_cells of one), as detect_symmetries()
+// documents it; sets the tolerance and the diagonal of `stats`. Empty when
+// `progress` returns false (cancelled).
+template <class ConcurrencyTag, class Surface, class NamedParameters, class Progress>
+std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& samples, const Transformation_cloud& cloud,
+                                    const std::vector<Cluster>& clusters, const Adjoint_invariant_metric<>& metric,
+                                    const NamedParameters& np, const Progress& progress, Detection_statistics& stats)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  typedef std::chrono::steady_clock Clock;
-  const std::function<bool(double)> callback =
-      choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
   const double minimum_area = choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), parameters::defaults::minimum_area_ratio);
   const std::size_t maximum = choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetries), parameters::defaults::maximum_number_of_symmetries);
   const bool rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
-  auto progress = [&](double x) { return !callback || callback(x); };
-  Detection_statistics stats;
-  auto ms = [](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-  };
-
-  auto t0 = Clock::now();
-  const Sample_set samples = sample();
-  auto t1 = Clock::now();
-  stats.timings_ms[0] = ms(t0, t1);
-  stats.samples = samples.samples.size();
-  stats.scale = samples.scale;
-  stats.noise_level = samples.noise.level;
-  stats.number_of_neighbors = samples.noise.number_of_neighbors;
-  if(!progress(0.2)) {
-    if(statistics)
-      *statistics = stats;
-    return out;
-  }
-  const Transformation_cloud cloud = pair_samples<ConcurrencyTag>(samples, np);
-  auto t2 = Clock::now();
-  stats.timings_ms[1] = ms(t1, t2);
-  stats.pairs = cloud.pairs_tested;
-  stats.reference_reflection = cloud.mirror;
-  stats.normalization = cloud.normalization;
-  stats.transformations = cloud.transformations.size();
-  if(!progress(0.5)) {
-    if(statistics)
-      *statistics = stats;
-    return out;
-  }
-  // Votes carry about 0.1 rad of frame noise: with the paper's tiny epsilon, a
-  // noisy vote of a translation is a small rotation whose translation across
-  // its axis does not count, and translations would not separate. The input
-  // is centred and scaled first, so only rotations of the frame remain, and
-  // under those the metric is invariant for any epsilon. The log-scale of a
-  // vote (a ratio of curvatures) is about as noisy as its rotation (0.1), so
-  // gamma = 1 weighs them alike: with gamma = 10 the votes of a similarity
-  // spread over three kernel sizes along s and form no mode.
-  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma,
-                                         parameters::defaults::clustering_epsilon);
-  const std::vector<Cluster> clusters = cluster_transformations<ConcurrencyTag>(cloud, np, metric, &stats.kernel_size);
-  auto t3 = Clock::now();
-  stats.timings_ms[2] = ms(t2, t3);
-  stats.clusters = clusters.size();
-  if(!progress(0.7)) {
-    if(statistics)
-      *statistics = stats;
-    return out;
-  }
-
-  // ---- extraction ----------------------------------------------------------
-  const auto surface = make_surface(samples);
-  const Extraction_context<std::decay_t<decltype(surface)> > context(
+  bool cancelled = false;
+  const Extraction_context<Surface> context(
       surface, samples.support, extraction_tolerance(samples), samples.scale, minimum_area, cloud.mirror);
   const double tolerance = stats.tolerance = context.tolerance;
   stats.bbox_diagonal = context.diagonal;
@@ -166,7 +114,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
     for(std::size_t id : cluster.members) {
       const Transformation& t = cloud.transformations[id];
       const bool forward = (t.log - cluster.center).squaredNorm() <= (t.log + cluster.center).squaredNorm();
-      seeds.push_back(samples.samples[forward ? t.source : t.target].face);
+      seeds.push_back(surface.element_of(samples.samples[forward ? t.source : t.target].face));
     }
     std::vector<std::size_t> region = grow_region(surface, T, seeds, 3. * tolerance);
     // a mode of scattered votes maps almost nothing even within 3 tolerances:
@@ -216,7 +164,6 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   // edges of noise: 1.5 to 1.7 times)
   const bool noisy = noise_sets_tolerance(samples);
   double floor = std::numeric_limits<double>::infinity();
-  bool cancelled = false;
   // extracts the next chunk of `list` from `next` on (advancing it): whether
   // it (or the products it makes) found a new map of copies
   auto extract_chunk = [&](const std::vector<Cluster>& list, std::size_t& next) {
@@ -282,7 +229,8 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
     std::vector<std::size_t> own;
     for(std::size_t id = 0; id < cloud.transformations.size(); ++id) {
       const Transformation& t = cloud.transformations[id];
-      if(parts.component[samples.samples[t.source].face] == c || parts.component[samples.samples[t.target].face] == c)
+      if(parts.component[surface.element_of(samples.samples[t.source].face)] == c ||
+         parts.component[surface.element_of(samples.samples[t.target].face)] == c)
         own.push_back(id);
     }
     const std::vector<Cluster> modes = mean_shift_modes<ConcurrencyTag>(
@@ -299,6 +247,99 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
                 found.end());
   if(cancelled)
     found.clear();
+  return found;
+}
+
+// Surfaces of more elements than this are extracted on cells of them
+// (Surface_cells): the work of a mode is then bounded.
+constexpr std::size_t maximum_extraction_cells = 65536;
+
+// extract_modes() on `surface`, or on cells of it whose regions are then
+// resolved to its elements (Surface_cells::resolve(), at the tolerance)
+template <class ConcurrencyTag, class Surface, class NamedParameters, class Progress>
+std::vector<Symmetry> extract_symmetries(const Surface& surface, const Sample_set& samples,
+                                         const Transformation_cloud& cloud, const std::vector<Cluster>& clusters,
+                                         const Adjoint_invariant_metric<>& metric, const NamedParameters& np,
+                                         const Progress& progress, Detection_statistics& stats)
+{
+  if(surface.number_of_faces() <= maximum_extraction_cells)
+    return extract_modes<ConcurrencyTag>(surface, samples, cloud, clusters, metric, np, progress, stats);
+  const Surface_cells<Surface> cells(surface, maximum_extraction_cells);
+  std::vector<Symmetry> found = extract_modes<ConcurrencyTag>(cells, samples, cloud, clusters, metric, np, progress, stats);
+  CGAL::for_each<ConcurrencyTag>(found, [&](Symmetry& s) {
+    s.region_faces = cells.resolve(s.matrix, s.region_faces, stats.tolerance);
+    s.region_area = area_of(surface, s.region_faces);
+    s.area_rel = s.region_area / surface.total_area();
+    return true;
+  });
+  return found;
+}
+
+// The pipeline after sampling, for meshes and point sets alike: `sample`
+// returns the Sample_set, `make_surface()` the surface the extraction works
+// on (Surface_index or Point_set_index).
+template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class OutputIterator, class NamedParameters>
+OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, OutputIterator out,
+                                 const NamedParameters& np, Detection_statistics* statistics)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef std::chrono::steady_clock Clock;
+  const std::function<bool(double)> callback =
+      choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  auto progress = [&](double x) { return !callback || callback(x); };
+  Detection_statistics stats;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+
+  auto t0 = Clock::now();
+  const Sample_set samples = sample();
+  auto t1 = Clock::now();
+  stats.timings_ms[0] = ms(t0, t1);
+  stats.samples = samples.samples.size();
+  stats.scale = samples.scale;
+  stats.noise_level = samples.noise.level;
+  stats.number_of_neighbors = samples.noise.number_of_neighbors;
+  if(!progress(0.2)) {
+    if(statistics)
+      *statistics = stats;
+    return out;
+  }
+  const Transformation_cloud cloud = pair_samples<ConcurrencyTag>(samples, np);
+  auto t2 = Clock::now();
+  stats.timings_ms[1] = ms(t1, t2);
+  stats.pairs = cloud.pairs_tested;
+  stats.reference_reflection = cloud.mirror;
+  stats.normalization = cloud.normalization;
+  stats.transformations = cloud.transformations.size();
+  if(!progress(0.5)) {
+    if(statistics)
+      *statistics = stats;
+    return out;
+  }
+  // Votes carry about 0.1 rad of frame noise: with the paper's tiny epsilon, a
+  // noisy vote of a translation is a small rotation whose translation across
+  // its axis does not count, and translations would not separate. The input
+  // is centred and scaled first, so only rotations of the frame remain, and
+  // under those the metric is invariant for any epsilon. The log-scale of a
+  // vote (a ratio of curvatures) is about as noisy as its rotation (0.1), so
+  // gamma = 1 weighs them alike: with gamma = 10 the votes of a similarity
+  // spread over three kernel sizes along s and form no mode.
+  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma,
+                                         parameters::defaults::clustering_epsilon);
+  const std::vector<Cluster> clusters = cluster_transformations<ConcurrencyTag>(cloud, np, metric, &stats.kernel_size);
+  auto t3 = Clock::now();
+  stats.timings_ms[2] = ms(t2, t3);
+  stats.clusters = clusters.size();
+  if(!progress(0.7)) {
+    if(statistics)
+      *statistics = stats;
+    return out;
+  }
+
+  std::vector<Symmetry> found =
+      extract_symmetries<ConcurrencyTag>(make_surface(samples), samples, cloud, clusters, metric, np, progress, stats);
   std::stable_sort(found.begin(), found.end(), [](const Symmetry& a, const Symmetry& b) { return a.votes > b.votes; });
   stats.timings_ms[3] = ms(t3, Clock::now());
   progress(1.);
@@ -332,7 +373,10 @@ over the faces from those of the mode's votes (faces whose centroid the
 transformation maps within the tolerance onto the surface, with
 agreeing normals; the tolerance is 1% of the input's scale and 3 times its
 noise level, `Sample_set::Noise::level`, added in quadrature, and the normals
-of a noisy mesh are averaged over the connected faces within 10 noise levels), the transformation is refined on it (ICP on about 500 of its faces, keeping a
+of a noisy mesh are averaged over the connected faces within 10 noise levels;
+a mesh of more than 65,536 faces is grown over cells of connected faces, one
+face tested per cell, and the regions of the symmetries found are resolved
+to faces at the end, testing those of the cells at their border), the transformation is refined on it (ICP on about 500 of its faces, keeping a
 reflection a reflection) and the region regrown; a screw (glide reflection)
 whose rotation (reflection) alone holds on a region at least as large becomes
 that rotation (reflection), since refinement cannot fix a slide that only

@@ -135,6 +135,8 @@ public:
   double area(std::size_t f) const { return m_areas[f]; }
   double total_area() const { return m_total_area; }
   const Surface_boundary& boundary() const { return m_boundary; }
+  // the element of a face of the input (a sample's face): faces are copied in order
+  std::size_t element_of(std::size_t face) const { return face; }
 
   // the second moment of the surface about c, exact on each triangle: that of
   // its centroid plus sum (v_i - g)(v_i - g)^T / 12 (a coarse mesh's centroids
@@ -251,6 +253,8 @@ public:
   double total_area() const { return m_total_area; }
   // a point set has no boundary that its points tell
   const Surface_boundary& boundary() const { return m_boundary; }
+  // the element of an input point (a sample's "face")
+  std::size_t element_of(std::size_t point) const { return point; }
 
   // the second moment of the points' areas about c
   Eigen::Matrix3d second_moment(const Eigen::Vector3d& c) const
