@@ -85,8 +85,8 @@ template <class Surface>
 struct Group_context
 {
   const Surface& surface;
-  std::vector<std::size_t> probes, boundary_probes;
-  double probe_area = 0, boundary_probe_length = 0;
+  std::vector<std::size_t> probes, coarse_probes, boundary_probes; // coarse: every 8th probe
+  double probe_area = 0, coarse_probe_area = 0, boundary_probe_length = 0;
   double tolerance, global_area;
 
   // `scale`: the input's length scale (`Detection_statistics::scale`)
@@ -97,6 +97,10 @@ struct Group_context
     for(std::size_t f = 0; f < surface.number_of_faces(); f += stride) {
       probes.push_back(f);
       probe_area += surface.area(f);
+    }
+    for(std::size_t k = 0; k < probes.size(); k += 8) {
+      coarse_probes.push_back(probes[k]);
+      coarse_probe_area += surface.area(probes[k]);
     }
     // The boundary is tested where it is part of the shape (its length times
     // the scale at least a quarter of the area: a sheet has 1.4 to 1.6, an
@@ -139,11 +143,17 @@ struct Group_context
   // the boundary: a near-symmetry of a sheet maps almost none of it, while
   // a true symmetry of a real part may map less than the area (the blade of
   // CGAL's data set: 60%, its rim being tessellated unevenly). Each test
-  // stops as soon as it cannot pass: most candidates of a search fail early.
+  // stops as soon as it cannot pass: most candidates of a search fail early,
+  // and the area is first tested on the coarse probes, 10 points less
+  // demanding (4 standard deviations of their share at 85% for 2000 probes),
+  // which rejects most at an eighth of the cost.
   bool maps_at_least(const Eigen::Matrix4d& T, double ratio) const
   {
-    return (maps_area_at_least(T, ratio, false) || (may_reverse() && maps_area_at_least(T, ratio, true))) &&
-           maps_boundary_at_least(T, 0.5);
+    auto maps_area = [&](bool reverse) {
+      return maps_area_at_least(T, ratio - 0.1, reverse, coarse_probes, coarse_probe_area) &&
+             maps_area_at_least(T, ratio, reverse, probes, probe_area);
+    };
+    return (maps_area(false) || (may_reverse() && maps_area(true))) && maps_boundary_at_least(T, 0.5);
   }
 
   // the mean distance from the probes mapped by T to the surface, each
@@ -170,14 +180,15 @@ struct Group_context
     return reverse ? Eigen::Matrix3d(-normal_map) : normal_map;
   }
 
-  bool maps_area_at_least(const Eigen::Matrix4d& T, double ratio, bool reverse) const
+  bool maps_area_at_least(const Eigen::Matrix4d& T, double ratio, bool reverse, const std::vector<std::size_t>& among,
+                          double among_area) const
   {
     const Eigen::Matrix3d normal_map = normals_under(T, reverse);
     double missed = 0;
-    for(std::size_t f : probes)
-      if(!maps_onto(surface, T, normal_map, f, tolerance) && (missed += surface.area(f)) > (1 - ratio) * probe_area)
+    for(std::size_t f : among)
+      if(!maps_onto(surface, T, normal_map, f, tolerance) && (missed += surface.area(f)) > (1 - ratio) * among_area)
         return false;
-    return probe_area > 0;
+    return among_area > 0;
   }
 
   bool maps_boundary_at_least(const Eigen::Matrix4d& T, double ratio) const
