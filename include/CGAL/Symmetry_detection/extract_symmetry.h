@@ -20,6 +20,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <boost/tuple/tuple.hpp>
@@ -90,6 +91,8 @@ public:
   {
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor Input_vertex;
     std::map<Input_vertex, Mesh::Vertex_index> map;
+    m_mesh.reserve(static_cast<Mesh::size_type>(num_vertices(input)), static_cast<Mesh::size_type>(num_edges(input)),
+                   static_cast<Mesh::size_type>(num_faces(input)));
     for(auto v : vertices(input)) {
       const auto& p = get(vpm, v);
       map[v] = m_mesh.add_vertex(
@@ -119,7 +122,7 @@ public:
     m_boundary = Surface_boundary(m_mesh);
     m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
     m_tree.build();
-    m_tree.accelerate_distance_queries();
+    accelerate_closest_queries();
     std::vector<Centroid_entry> entries;
     for(std::size_t f = 0; f < m_centroids.size(); ++f)
       entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
@@ -188,6 +191,21 @@ public:
   }
 
 private:
+  // The search tree of the AABB tree's hints: the centroids of (at most)
+  // 2^18 faces, evenly strided, rather than a point of every face. A hint
+  // only starts the search (the closest point is exact), and near a point
+  // of a fine mesh any nearby face's is as good.
+  void accelerate_closest_queries()
+  {
+    std::vector<Tree::Point_and_primitive_id> hints;
+    const std::size_t n = m_centroids.size(), stride = (std::max<std::size_t>)(1, n >> 18);
+    for(std::size_t f = 0; f < n; f += stride)
+      hints.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()),
+                         Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+    if(!hints.empty())
+      m_tree.accelerate_distance_queries(hints.begin(), hints.end());
+  }
+
   Mesh m_mesh;
   Tree m_tree;
   Centroid_search::Tree m_centroid_tree;
