@@ -1,19 +1,33 @@
-// End-to-end wall time per stage (default settings, all threads) on a CGAL
-// mesh refined by sqrt(3) subdivision to about 10k, 100k and 1M faces, and the
-// orbit stage: Orbit_ransac (k <= 3) on 10k, 50k and 100k raw votes of a ring
-// of 8 copies, and find_orbits() on the symmetries detected there.
+// End-to-end wall time per stage (default settings, all threads) against
+// the floor of what any method must do with the input (parse it from OFF
+// text, build its AABB tree, 5,000 jet fits of 18 neighbours): on a CGAL
+// mesh refined by sqrt(3) subdivision to about 10k, 100k and 1M faces, and
+// on a smooth wavy height field of 100k, 1M and 2M faces (a continuum of
+// near-symmetries); and the orbit stage: Orbit_ransac (k <= 3) on 10k, 50k
+// and 100k raw votes of a ring of 8 copies, and find_orbits() on the
+// symmetries detected there.
 // Usage: benchmark_pipeline [mesh.off]
 #include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #include "scenes.h" // the tests' procedural meshes
 #include "test_util.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/jet_estimate_normals.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using sd_test::Mesh;
 namespace SD = CGAL::Symmetry_detection;
@@ -24,6 +38,69 @@ static double since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+// An n x n grid of the unit square, lifted by two products of sines (no
+// exact symmetry, many near ones): 2 n^2 triangles.
+static Mesh wavy_height_field(int n)
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double x = double(i) / n, y = double(j) / n;
+      const double z = 0.03 * std::sin(2 * M_PI * 3.3 * x + 0.7) * std::cos(2 * M_PI * 2.1 * y + 0.3) +
+                       0.02 * std::sin(2 * M_PI * 1.3 * (x + y));
+      v.push_back(m.add_vertex(sd_test::K::Point_3(x, y, z)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.add_face(v[a], v[b], v[d]);
+      m.add_face(v[a], v[d], v[c]);
+    }
+  return m;
+}
+
+// The floor, in ms: parsing the mesh from OFF text, building its AABB tree
+// (with the distance-query accelerator) and 5,000 jet fits of 18 neighbours
+// (jet_estimate_normals on 5,000 of its vertices).
+static double floor_ms(const Mesh& m)
+{
+  std::stringstream text;
+  CGAL::IO::write_OFF(text, m);
+  const auto t0 = std::chrono::steady_clock::now();
+  Mesh read;
+  CGAL::IO::read_OFF(text, read);
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+  CGAL::AABB_tree<CGAL::AABB_traits<sd_test::K, Primitive> > tree(faces(read).first, faces(read).second, read);
+  tree.accelerate_distance_queries();
+  std::vector<std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> > points;
+  const std::size_t stride = (std::max<std::size_t>)(1, num_vertices(read) / 5000);
+  for(std::size_t k = 0; k < num_vertices(read); k += stride)
+    points.emplace_back(read.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(k))), sd_test::K::Vector_3(0, 0, 0));
+  CGAL::jet_estimate_normals<CGAL::Sequential_tag>(
+      points, 18, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> >())
+                      .normal_map(CGAL::Second_of_pair_property_map<std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> >()));
+  return since(t0);
+}
+
+// one row: each stage in ms and the total as a multiple of the floor
+static void row(const std::string& name, const Mesh& m)
+{
+  const double floor_time = floor_ms(m);
+  std::vector<SD::Symmetry> found;
+  SD::Detection_statistics stats;
+  const auto t0 = std::chrono::steady_clock::now();
+  SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::default_values(), &stats);
+  const double detection = since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  const SD::Symmetry_group group = SD::find_symmetry_group<Par>(m, found, stats);
+  const double group_ms = since(t1), total = detection + group_ms;
+  std::printf("%-24s %9zu %8zu %9zu %7.0f %7.0f %7.0f %7.0f %7.0f %7.0f %8.0f %6.1f %6zu %-5s\n", name.c_str(),
+              static_cast<std::size_t>(num_faces(m)), stats.samples, stats.transformations, floor_time,
+              stats.timings_ms[0], stats.timings_ms[1], stats.timings_ms[2], stats.timings_ms[3], group_ms, total,
+              floor_time > 0 ? total / floor_time : 0., found.size(), group.name.c_str());
+}
+
 int main(int argc, char** argv)
 {
   const std::string path = argc > 1 ? argv[1] : std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/fandisk.off";
@@ -32,22 +109,16 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "benchmark_pipeline: cannot read %s\n", path.c_str());
     return 1;
   }
-  std::printf("%-28s %9s %8s %9s %8s %8s %8s %8s %8s %6s\n", "mesh", "faces", "samples", "votes", "sample",
-              "pair", "cluster", "extract", "total", "found");
+  std::printf("%-24s %9s %8s %9s %7s %7s %7s %7s %7s %7s %8s %6s %6s %-5s\n", "mesh", "faces", "samples", "votes",
+              "floor", "sample", "pair", "cluster", "extract", "group", "total", "ratio", "found", "group");
   for(int level = 0; level <= 2; ++level) {
     Mesh m = input;
     if(level > 0)
       CGAL::Subdivision_method_3::Sqrt3_subdivision(m, CGAL::parameters::number_of_iterations(2 * level));
-    std::vector<SD::Symmetry> found;
-    SD::Detection_statistics stats;
-    const auto t0 = std::chrono::steady_clock::now();
-    SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::default_values(), &stats);
-    const double total = since(t0);
-    const std::string name = path.substr(path.find_last_of('/') + 1) + (level ? " sqrt3^" + std::to_string(2 * level) : "");
-    std::printf("%-28s %9zu %8zu %9zu %8.0f %8.0f %8.0f %8.0f %8.0f %6zu\n", name.c_str(),
-                static_cast<std::size_t>(num_faces(m)), stats.samples, stats.transformations, stats.timings_ms[0],
-                stats.timings_ms[1], stats.timings_ms[2], stats.timings_ms[3], total, found.size());
+    row(path.substr(path.find_last_of('/') + 1) + (level ? " sqrt3^" + std::to_string(2 * level) : ""), m);
   }
+  for(int n : {224, 707, 1000})
+    row("wavy " + std::to_string(n) + "x" + std::to_string(n), wavy_height_field(n));
 
   // orbit stage
   sd_test::Random rnd(48);
