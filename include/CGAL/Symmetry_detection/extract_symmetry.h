@@ -18,6 +18,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <Eigen/Eigenvalues>
@@ -27,7 +28,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -89,19 +89,20 @@ public:
   template <class PolygonMesh, class VertexPointMap>
   Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0)
   {
-    typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor Input_vertex;
-    std::map<Input_vertex, Mesh::Vertex_index> map;
+    // the copy of each input vertex, in a dynamic property (an array for
+    // CGAL's meshes: a std::map cost 1.2 s on a million vertices)
+    auto map = get(CGAL::dynamic_vertex_property_t<Mesh::Vertex_index>(), input);
     m_mesh.reserve(static_cast<Mesh::size_type>(num_vertices(input)), static_cast<Mesh::size_type>(num_edges(input)),
                    static_cast<Mesh::size_type>(num_faces(input)));
     for(auto v : vertices(input)) {
       const auto& p = get(vpm, v);
-      map[v] = m_mesh.add_vertex(
-          Kernel::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+      put(map, v, m_mesh.add_vertex(
+          Kernel::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()))));
     }
     for(auto f : faces(input)) {
       std::vector<Mesh::Vertex_index> face;
       for(auto v : vertices_around_face(halfedge(f, input), input))
-        face.push_back(map[v]);
+        face.push_back(get(map, v));
       if(m_mesh.add_face(face) == Mesh::null_face()) // non-manifold there: keep the triangle, unconnected
         m_mesh.add_face(m_mesh.add_vertex(m_mesh.point(face[0])), m_mesh.add_vertex(m_mesh.point(face[1])),
                         m_mesh.add_vertex(m_mesh.point(face[2])));
