@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
 
+#include "ground_truth.h"
 #include "scenes.h"
 #include "test_util.h"
 
@@ -511,6 +512,80 @@ TEST(ClusterTransformations, ContinuumOfNearSymmetriesIsBoundedAndKeepsTheTrueMo
       best = k;
   ASSERT_LT(best, seq.size()) << "the true mode is found";
   EXPECT_GE(seq[best].members.size(), 360u) << "and keeps its votes";
+}
+
+namespace {
+
+// RMS distance from T c to `surface`, over the elements' centroids c
+template <class Surface>
+double rms_mapped_distance(const Surface& surface, const Eigen::Matrix4d& T)
+{
+  std::vector<Eigen::Vector3d> points;
+  for(std::size_t f = 0; f < surface.number_of_faces(); ++f)
+    points.push_back(surface.centroid(f));
+  double sum = 0;
+  for(double d : SD::internal::distances(surface, T, points))
+    sum += d * d;
+  return std::sqrt(sum / points.size());
+}
+
+// an n x n grid of the unit square in z = 0, with Gaussian noise of
+// standard deviation `sigma` on z
+Mesh noisy_square(int n, double sigma, unsigned seed)
+{
+  Mesh m;
+  std::mt19937_64 gen(seed);
+  std::normal_distribution<double> normal(0., sigma);
+  std::vector<Mesh::Vertex_index> v;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+      v.push_back(m.add_vertex(sd_test::K::Point_3(double(i) / n, double(j) / n, normal(gen))));
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const auto a = v[j * (n + 1) + i], b = v[j * (n + 1) + i + 1], c = v[(j + 1) * (n + 1) + i],
+                 d = v[(j + 1) * (n + 1) + i + 1];
+      m.add_face(a, b, d);
+      m.add_face(a, d, c);
+    }
+  return m;
+}
+
+} // namespace
+
+TEST(SurfaceIndex, DenoisedSurfaceMapsOntoItselfWithinAFractionOfTheNoise)
+{
+  // A sphere with 1 mean edge of vertex noise: a rotation maps its faces
+  // about 0.3 edge from the raw surface, and on the denoised one (mean
+  // centroids and normals over 10 noise levels) within the noise of the
+  // mean of the ~180 vertices of a disc (expected 0.1 edge, measured 0.13)
+  const Mesh clean = sd_test::sphere(1., 192, 96);
+  const double edge = sd_test::mean_edge_length(clean);
+  const Mesh noisy = sd_test::with_noise(clean, 1., 5);
+  const double radius = 10. * 0.6 * edge; // 10 noise levels of a point on a face
+  const SD::internal::Surface_index raw(noisy, get(CGAL::vertex_point, noisy), radius);
+  const SD::internal::Surface_index denoised(noisy, get(CGAL::vertex_point, noisy), radius, true);
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(1., Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const double e_raw = rms_mapped_distance(raw, T), e_denoised = rms_mapped_distance(denoised, T);
+  EXPECT_GT(e_raw, 0.25 * edge);
+  EXPECT_LT(e_denoised, 0.2 * edge);
+  EXPECT_LT(e_denoised, 0.5 * e_raw);
+  // the same inertia (of the triangles, not of the smoothed centroids)
+  EXPECT_LT((raw.second_moment(Eigen::Vector3d::Zero()) - denoised.second_moment(Eigen::Vector3d::Zero())).norm(), 1e-12);
+  // a point off the surface is as far from the denoised one
+  const Eigen::Vector3d off(0., 0., 1.5);
+  EXPECT_NEAR((denoised.closest(off).first - off).norm(), 0.5, 0.05);
+  EXPECT_NEAR(denoised.near_face(off).first, 0.5, 0.05);
+
+  // beyond the border of a noisy square, a point misses it by its distance
+  // to the border, not by its height over the plane
+  const double sigma = 0.5 / 100;
+  const Mesh square = noisy_square(100, sigma, 6);
+  const SD::internal::Surface_index sheet(square, get(CGAL::vertex_point, square), 10. * 0.6 * sigma, true);
+  const Eigen::Vector3d beside(1.3, 0.5, 0.);
+  EXPECT_GT((sheet.closest(beside).first - beside).norm(), 0.25);
+  const Eigen::Vector3d above(0.5, 0.5, 0.1);
+  EXPECT_NEAR((sheet.closest(above).first - above).norm(), 0.1, 2. * sigma);
 }
 
 TEST(SurfaceCells, CoverTheSurfaceOnceAndResolveRegionsLikeTheFineGrowth)

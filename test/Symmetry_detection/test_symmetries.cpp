@@ -427,7 +427,8 @@ namespace {
 // and under two random similarities (scales 1e-2 to 1e2): the recall of the
 // true symmetries within 1% of the diagonal must reach `recall` each time,
 // and the most-voted results must be true ones (precision over the top |truth|).
-void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double recall, unsigned seed)
+void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double recall, unsigned seed,
+                               double precision = 0.7)
 {
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
@@ -439,7 +440,7 @@ void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double
     const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh)), scene);
     EXPECT_GE(score.recall(), recall) << edges << " edges of noise, trial " << trial << ": " << score.found << " of "
                                       << score.truths;
-    EXPECT_GE(score.precision(), 0.7) << edges << " edges of noise, trial " << trial;
+    EXPECT_GE(score.precision(), precision) << edges << " edges of noise, trial " << trial;
   }
 }
 
@@ -476,6 +477,19 @@ TEST(DetectSymmetriesUnderNoise, GearAtAQuarterEdge)
   // found). At least 7 of its 9 distinct rotations, below the 0.9 asked of
   // the other scenes.
   expect_recall_under_noise(sd_test::gear_scene(18), 0.25, 7. / 9. - 1e-9, 7);
+}
+
+TEST(DetectSymmetriesUnderNoise, GearAtHalfAndOneEdge)
+{
+  // Refined and measured on the denoised surface, the rotations keep their
+  // axis (before: 0 of 9 at 1 edge, the axes tilted by up to 8 degrees). The
+  // gear's mirror and half-turn asymmetries are at most 0.8 edge on the
+  // clean gear (its saw teeth, and an egg close to a shifted sphere), less
+  // than the noise: the reflections that then hold are not counted as true,
+  // hence the low precision asked.
+  const sd_test::Scene gear = sd_test::gear_scene(18);
+  expect_recall_under_noise(gear, 0.5, 6. / 9. - 1e-9, 8, 0.3);
+  expect_recall_under_noise(gear, 1., 4. / 9. - 1e-9, 9, 0.2);
 }
 
 TEST(DetectSymmetriesUnderNoise, NoiseLevelIsMeasured)

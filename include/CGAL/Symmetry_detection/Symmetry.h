@@ -67,7 +67,7 @@ struct Symmetry
   std::vector<std::size_t> region_faces; ///< indices of the faces where it holds
   double region_area = 0;      ///< area of the region
   double area_rel = 0;         ///< region area over the total area
-  double rms_error = 0;        ///< RMS distance from the mapped region to the surface
+  double rms_error = 0;        ///< RMS distance from the mapped region to the surface (the denoised one where the noise sets the tolerance, \ref SD_noise)
   double rms_error_rel = 0;    ///< `rms_error` over the bounding-box diagonal
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();     ///< rotations, screws, rotoreflections
   Eigen::Vector3d axis_direction = Eigen::Vector3d::Zero(); ///< unit; rotations, screws, rotoreflections

@@ -66,10 +66,12 @@ inline double extraction_tolerance(const Sample_set& samples)
 }
 
 // Whether the noise accounts for much of the tolerance (3 noise levels over
-// half of the 1% of the scale): true symmetries then share an error floor.
+// half of the 1% of the scale): true symmetries then share an error floor,
+// and the extraction measures on the denoised surface (Surface_index).
+inline bool noise_sets_tolerance(double noise_level, double scale) { return 3. * noise_level > 0.5 * 0.01 * scale; }
 inline bool noise_sets_tolerance(const Sample_set& samples)
 {
-  return 3. * samples.noise.level > 0.5 * 0.01 * samples.scale;
+  return noise_sets_tolerance(samples.noise.level, samples.scale);
 }
 
 // Normals of a noisy mesh or scan are averaged over 10 noise levels (nothing
@@ -106,8 +108,16 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
     return Eigen::Matrix4d(N_inv * (cluster.mirrored ? Eigen::Matrix4d(N * cloud.mirror * N_inv * A) : A) * N);
   };
 
+  // Under noise that sets the tolerance, a true symmetry's error is the
+  // noise floor, the lowest among the extracted modes, and an accidental
+  // one's is at least 1.5 times it (measured on copies under 0.5 to 2 mean
+  // edges of noise: 1.5 to 1.7 times)
+  const bool noisy = noise_sets_tolerance(samples);
   // A mode: its region grown from the faces of its votes' sources (targets
-  // for votes of T^-1), T refined on it and the region regrown, twice.
+  // for votes of T^-1), T refined on it and the region regrown, twice. Under
+  // noise the weak motions (the tilt of a gear's axis) take more steps to
+  // settle: 5 left the gear at 1 mean edge of noise 1-4% of its diagonal off.
+  const int refinement_steps = noisy ? 10 : 5;
   auto extract = [&](const Cluster& cluster, Symmetry& s) {
     Eigen::Matrix4d T = transformation_of(cluster);
     std::vector<std::size_t> seeds;
@@ -122,7 +132,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
     if(area_of(surface, region) < 0.25 * minimum_area * surface.total_area())
       return false;
     for(int round = 0; round < 2 && region.size() >= 4; ++round) {
-      T = refine(surface, T, subset(region_points(surface, region), 500), !rigid_only, 5);
+      T = refine(surface, T, subset(region_points(surface, region), 500), !rigid_only, refinement_steps);
       region = grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
     // corrections of slides the votes and the refinement leave in (gears)
@@ -158,11 +168,6 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
   // added (`add_compositions()`).
   const std::size_t chunk = 8, patience = 8, leading = 30;
   Shared_parts parts;
-  // Under noise that sets the tolerance, a true symmetry's error is the
-  // noise floor, the lowest among the extracted modes, and an accidental
-  // one's is at least 1.5 times it (measured on copies under 0.5 to 2 mean
-  // edges of noise: 1.5 to 1.7 times)
-  const bool noisy = noise_sets_tolerance(samples);
   double floor = std::numeric_limits<double>::infinity();
   // extracts the next chunk of `list` from `next` on (advancing it): whether
   // it (or the products it makes) found a new map of copies
@@ -442,7 +447,8 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
                                                       get_const_property_map(CGAL::vertex_point, mesh));
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(mesh, np); },
                                                      [&](const Sample_set& samples) {
-                                                       return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level));
+                                                       return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level),
+                                                                                     internal::noise_sets_tolerance(samples));
                                                      },
                                                      out, np, statistics);
 }
@@ -483,7 +489,8 @@ OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, c
     std::vector<Eigen::Vector3d> positions, normals;
     internal::point_set_coordinates(points, np, positions, normals);
     return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag(),
-                                     internal::normal_smoothing_radius(samples.noise.level));
+                                     internal::normal_smoothing_radius(samples.noise.level),
+                                     internal::noise_sets_tolerance(samples));
   };
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(points, np); },
                                                      make_surface, out, np, statistics);

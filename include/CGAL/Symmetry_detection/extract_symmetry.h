@@ -37,24 +37,33 @@ namespace Symmetry_detection {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// The normals of a surface (Surface_index or Point_set_index) averaged,
-// weighted by area, over the elements reachable from each one within
-// `radius` of it, over the surface (not across a gap: the other side of a
-// thin part stays apart). A connected patch's vector area telescopes to its
-// boundary, so the noise of a mesh's inner vertices cancels out.
+// The normals and centroids of a surface (Surface_index or Point_set_index)
+// averaged, weighted by area, over the elements reachable from each one
+// within `radius` of it, over the surface (not across a gap: the other side
+// of a thin part stays apart). A connected patch's vector area telescopes to
+// its boundary, so the noise of a mesh's inner vertices cancels out; the
+// mean centroid carries 1/sqrt(n) of the noise of n elements.
+struct Smoothed_elements
+{
+  std::vector<Eigen::Vector3d> normals, centroids;
+};
+
 template <class Surface>
-std::vector<Eigen::Vector3d> smoothed_normals(const Surface& surface, double radius)
+Smoothed_elements smoothed_elements(const Surface& surface, double radius)
 {
   const std::size_t n = surface.number_of_faces();
-  std::vector<Eigen::Vector3d> smoothed(n);
+  Smoothed_elements smoothed{std::vector<Eigen::Vector3d>(n), std::vector<Eigen::Vector3d>(n)};
   std::vector<std::size_t> seen(n, n), queue;
   for(std::size_t f = 0; f < n; ++f) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    double area = 0;
     queue.assign(1, f);
     seen[f] = f;
     for(std::size_t k = 0; k < queue.size(); ++k) {
       const std::size_t g = queue[k];
       sum += surface.area(g) * surface.normal(g);
+      moment += surface.area(g) * surface.centroid(g);
+      area += surface.area(g);
       surface.for_each_neighbor(g, [&](std::size_t h) {
         if(seen[h] != f && (surface.centroid(h) - surface.centroid(f)).squaredNorm() <= radius * radius) {
           seen[h] = f;
@@ -62,7 +71,8 @@ std::vector<Eigen::Vector3d> smoothed_normals(const Surface& surface, double rad
         }
       });
     }
-    smoothed[f] = sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : surface.normal(f);
+    smoothed.normals[f] = sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : surface.normal(f);
+    smoothed.centroids[f] = area > 0 ? Eigen::Vector3d(moment / area) : surface.centroid(f);
   }
   return smoothed;
 }
@@ -85,9 +95,13 @@ public:
   typedef CGAL::Orthogonal_k_neighbor_search<Centroid_traits> Centroid_search;
 
   // `smoothing_radius`: the normal of a face is the area-weighted mean of
-  // those of the faces whose centroid is that close (noisy meshes; 0: its own)
+  // those of the faces whose centroid is that close (noisy meshes; 0: its
+  // own). `denoise`: so is its centroid, and the surface is these smoothed
+  // planes (closest(), near_face()): under noise that sets the tolerance, a
+  // true symmetry then maps within a fraction of the noise, an accidental
+  // one keeps its systematic error, and refinement is not pulled by the noise.
   template <class PolygonMesh, class VertexPointMap>
-  Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0)
+  Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0, bool denoise = false)
   {
     // the copy of each input vertex, in a dynamic property (an array for
     // CGAL's meshes: a std::map cost 1.2 s on a million vertices)
@@ -123,14 +137,20 @@ public:
     m_boundary = Surface_boundary(m_mesh);
     m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
     m_tree.build();
-    accelerate_closest_queries();
+    accelerate_closest_queries(); // on the faces' own centroids: a hint must lie on its face
+    if(smoothing_radius > 0) {
+      Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
+      m_normals = std::move(smoothed.normals);
+      if(denoise) {
+        m_centroids = std::move(smoothed.centroids);
+        m_denoise_radius = smoothing_radius;
+      }
+    }
     std::vector<Centroid_entry> entries;
     for(std::size_t f = 0; f < m_centroids.size(); ++f)
       entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
     m_centroid_tree.insert(entries.begin(), entries.end());
     m_centroid_tree.build();
-    if(smoothing_radius > 0)
-      m_normals = smoothed_normals(*this, smoothing_radius);
   }
 
   std::size_t number_of_faces() const { return m_centroids.size(); }
@@ -149,23 +169,36 @@ public:
   {
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for(auto f : m_mesh.faces()) {
-      const std::size_t i = static_cast<std::size_t>(f);
-      Eigen::Matrix3d spread = (m_centroids[i] - c) * (m_centroids[i] - c).transpose();
+      Eigen::Vector3d p[3];
+      int k = 0;
       for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(f))) {
         const auto& q = m_mesh.point(v);
-        const Eigen::Vector3d d = Eigen::Vector3d(q.x(), q.y(), q.z()) - m_centroids[i];
-        spread += d * d.transpose() / 12.;
+        p[k++] = Eigen::Vector3d(q.x(), q.y(), q.z());
       }
-      M += m_areas[i] * spread;
+      const Eigen::Vector3d g = (p[0] + p[1] + p[2]) / 3.; // the triangle's own (not a denoised) centroid
+      Eigen::Matrix3d spread = (g - c) * (g - c).transpose();
+      for(const Eigen::Vector3d& q : p)
+        spread += (q - g) * (q - g).transpose() / 12.;
+      M += m_areas[static_cast<std::size_t>(f)] * spread;
     }
     return M;
   }
 
-  // closest point on the surface and the index of its face
+  // closest point on the surface and the index of its face; on a denoised
+  // surface, the projection of p on the smoothed plane of that face, plus
+  // the miss beside the face of a point beyond the surface's border (a
+  // lateral miss of less than 3 noise levels is the noise's tilt of the face)
   std::pair<Eigen::Vector3d, std::size_t> closest(const Eigen::Vector3d& p) const
   {
     const auto hit = m_tree.closest_point_and_primitive(Kernel::Point_3(p.x(), p.y(), p.z()));
-    return {Eigen::Vector3d(hit.first.x(), hit.first.y(), hit.first.z()), static_cast<std::size_t>(hit.second.idx())};
+    const std::size_t f = static_cast<std::size_t>(hit.second.idx());
+    const Eigen::Vector3d q(hit.first.x(), hit.first.y(), hit.first.z());
+    if(!(m_denoise_radius > 0))
+      return {q, f};
+    const Eigen::Vector3d& n = m_normals[f];
+    const Eigen::Vector3d beside = (p - q) - (p - q).dot(n) * n;
+    const Eigen::Vector3d on_plane = p - (p - m_centroids[f]).dot(n) * n;
+    return {beside.norm() > 0.3 * m_denoise_radius ? Eigen::Vector3d(on_plane - beside) : on_plane, f};
   }
 
   // the face whose centroid is nearest to p, and the distance from p to its
@@ -214,6 +247,7 @@ private:
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
   double m_total_area = 0;
+  double m_denoise_radius = 0; // 0: the surface is its faces
 };
 
 // A point set with oriented normals as the extraction needs it (the
@@ -229,10 +263,12 @@ public:
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   static constexpr unsigned int k = 8;
 
-  // `smoothing_radius` as for Surface_index (noisy scans)
+  // `smoothing_radius` and `denoise` as for Surface_index (noisy scans: the
+  // points are then the smoothed ones, the neighbours and the nearest point
+  // found among the input's)
   template <class ConcurrencyTag>
   Point_set_index(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, ConcurrencyTag,
-                  double smoothing_radius = 0)
+                  double smoothing_radius = 0, bool denoise = false)
     : m_points(std::move(points)), m_normals(std::move(normals)), m_areas(m_points.size(), 0.),
       m_neighbors(m_points.size() * k, m_points.size())
   {
@@ -261,8 +297,12 @@ public:
       });
     for(double a : m_areas)
       m_total_area += a;
-    if(smoothing_radius > 0)
-      m_normals = smoothed_normals(*this, smoothing_radius);
+    if(smoothing_radius > 0) {
+      Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
+      m_normals = std::move(smoothed.normals);
+      if(denoise)
+        m_points = std::move(smoothed.centroids);
+    }
   }
 
   std::size_t number_of_faces() const { return m_points.size(); }

@@ -623,7 +623,8 @@ Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry
   const double global_area = internal::global_area_ratio(statistics, np);
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
-  const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level));
+  const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level),
+                                        internal::noise_sets_tolerance(statistics.noise_level, statistics.scale));
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
 }
 
@@ -654,7 +655,8 @@ Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetr
   std::vector<Eigen::Vector3d> positions, normals;
   internal::point_set_coordinates(points, np, positions, normals);
   const internal::Point_set_index surface(std::move(positions), std::move(normals), ConcurrencyTag(),
-                                          internal::normal_smoothing_radius(statistics.noise_level));
+                                          internal::normal_smoothing_radius(statistics.noise_level),
+                                          internal::noise_sets_tolerance(statistics.noise_level, statistics.scale));
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
 }
 
