@@ -705,6 +705,35 @@ TEST(DetectSymmetries, RemeshedFlatFacedBracketGetsItsPlanesAndAxis)
   expect_brute_force_group_is_found(mesh, "C2v", 2e-3);
 }
 
+TEST(DetectSymmetries, SurfaceOfRevolutionHasAContinuousGroup)
+{
+  // Every vertical plane of the vase is a mirror, and no horizontal one is:
+  // Cinfv, as is and under a similarity. Its mirror normals map the surface
+  // at every direction of the circle searched, which is then followed by
+  // doubling steps (testing each direction took 8 s on a noisy gear).
+  const Mesh vase = sd_test::vase();
+  sd_test::Random rnd(62);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+    const Mesh moved = sd_test::transformed(vase, F);
+    std::vector<SD::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+    EXPECT_EQ(group.name, "Cinfv") << "trial " << trial;
+    EXPECT_TRUE(group.continuous) << "trial " << trial;
+    const Eigen::Vector3d axis = (F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()).normalized();
+    for(const SD::Symmetry_group::Element& e : group.elements) {
+      const SD::Symmetry& s = found[e.symmetry];
+      if(s.has_plane)
+        EXPECT_LT(std::abs(s.plane_normal.dot(axis)), 0.01) << "a vertical plane, trial " << trial;
+      if(s.has_axis)
+        EXPECT_GT(std::abs(s.axis_direction.dot(axis)), 0.9999) << "the vase's axis, trial " << trial;
+    }
+  }
+}
+
 // ---- point groups from ideal generators ------------------------------------
 
 namespace {

@@ -12,9 +12,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -302,27 +304,70 @@ std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& con
 // The mirror normals and 2-fold axes in the plane of the unit vectors a
 // and b (a degenerate eigenspace of the inertia, where any direction may be
 // one) that map the surface, by a search in steps of 0.1 degree: each run
-// of consecutive directions that map it gives its middle one.
+// of consecutive directions that map it gives its middle one. Past its
+// first 16 directions, a run (a near-continuous family: a surface of
+// revolution, a noisy gear) is taken to be unbroken, followed by doubling
+// steps and its end found by bisection: about 2 log2(n) tests for n
+// directions, where testing each cost 8 s on a noisy gear.
 template <class Surface>
 void search_circle(const Group_context<Surface>& context, const Eigen::Vector3d& c, const Eigen::Vector3d& a,
                    const Eigen::Vector3d& b, std::vector<Eigen::Matrix3d>& offered)
 {
-  const int steps = 1800;
+  const int steps = 1800, verified = 16;
   auto direction = [&](double k) { return Eigen::Vector3d(std::cos(k * M_PI / steps) * a + std::sin(k * M_PI / steps) * b); };
   auto mirror = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::Matrix3d::Identity() - 2 * n * n.transpose()); };
   auto half_turn = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, n).toRotationMatrix()); };
   for(int type = 0; type < 2; ++type) {
-    auto isometry = [&](int k) { return type == 0 ? mirror(direction(k)) : half_turn(direction(k)); };
-    std::vector<char> maps(steps);
-    for(int k = 0; k < steps; ++k)
-      maps[k] = context.maps_at_least(about_point(isometry(k), c), context.global_area) ? 1 : 0;
-    for(int k = 0; k < steps; ++k) {
-      if(!maps[k] || maps[(k + steps - 1) % steps])
-        continue; // not the start of a run
+    auto isometry = [&](double k) { return type == 0 ? mirror(direction(k)) : half_turn(direction(k)); };
+    std::vector<signed char> maps(steps, -1); // -1: not tested yet
+    auto test = [&](int k) { // k in [0, 2 steps): direction(k + steps) = -direction(k), the same isometry
+      signed char& m = maps[k % steps];
+      if(m < 0)
+        m = context.maps_at_least(about_point(isometry(k % steps), c), context.global_area) ? 1 : 0;
+      return m == 1;
+    };
+    // the last direction of the run from k (which maps) before `limit`
+    auto run_end = [&](int k, int limit) {
       int end = k;
-      while(end + 1 < k + steps && maps[(end + 1) % steps])
-        ++end;
-      const Eigen::Vector3d n = direction(0.5 * (k + end)); // direction(k + steps) = -direction(k): same isometry
+      for(; end + 1 < limit && end - k < verified; ++end)
+        if(!test(end + 1))
+          return end;
+      int fail = limit; // the first direction known not to map (or the limit)
+      for(int step = 2; end + 1 < fail; step *= 2) {
+        const int next = (std::min)(end + step, fail - 1);
+        if(!test(next)) {
+          fail = next;
+          break;
+        }
+        end = next;
+      }
+      while(fail - end > 1) {
+        const int middle = (end + fail) / 2;
+        if(test(middle))
+          end = middle;
+        else
+          fail = middle;
+      }
+      return end;
+    };
+    int start = 0; // a direction that does not map, from which runs are followed
+    while(start < steps && test(start))
+      start = run_end(start, steps) + 1;
+    if(start >= steps)
+      continue; // every direction maps: none stands out
+    std::vector<std::pair<int, int> > runs;
+    for(int k = start + 1; k < start + steps;) {
+      if(!test(k)) {
+        ++k;
+        continue;
+      }
+      const int end = run_end(k, start + steps);
+      runs.emplace_back(k % steps, end - (k - k % steps));
+      k = end + 1;
+    }
+    std::sort(runs.begin(), runs.end()); // in the order of their first direction
+    for(const auto& run : runs) {
+      const Eigen::Vector3d n = direction(0.5 * (run.first + run.second));
       offered.push_back(type == 0 ? mirror(n) : half_turn(n));
     }
   }
