@@ -108,10 +108,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
     return Eigen::Matrix4d(N_inv * (cluster.mirrored ? Eigen::Matrix4d(N * cloud.mirror * N_inv * A) : A) * N);
   };
 
-  // Under noise that sets the tolerance, a true symmetry's error is the
-  // noise floor, the lowest among the extracted modes, and an accidental
-  // one's is at least 1.5 times it (measured on copies under 0.5 to 2 mean
-  // edges of noise: 1.5 to 1.7 times)
+  // whether the noise sets the tolerance (the surface is then the denoised one)
   const bool noisy = noise_sets_tolerance(samples);
   // A mode: its region grown from the faces of its votes' sources (targets
   // for votes of T^-1), T refined on it and the region regrown, twice. Under
@@ -168,6 +165,10 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
   // added (`add_compositions()`).
   const std::size_t chunk = 8, patience = 8, leading = 30;
   Shared_parts parts;
+  // Under noise that sets the tolerance, a true symmetry's error is the
+  // noise floor, the lowest among the extracted modes, and an accidental
+  // one's is at least 1.5 times it (measured on copies under 0.5 to 2 mean
+  // edges of noise: 1.5 to 1.7 times)
   double floor = std::numeric_limits<double>::infinity();
   // extracts the next chunk of `list` from `next` on (advancing it): whether
   // it (or the products it makes) found a new map of copies
