@@ -482,11 +482,10 @@ TEST(DetectSymmetriesUnderNoise, GearAtAQuarterEdge)
 TEST(DetectSymmetriesUnderNoise, GearAtHalfAndOneEdge)
 {
   // Refined and measured on the denoised surface, the rotations keep their
-  // axis (before: 0 of 9 at 1 edge, the axes tilted by up to 8 degrees). The
-  // gear's mirror and half-turn asymmetries are at most 0.8 edge on the
-  // clean gear (its saw teeth, and an egg close to a shifted sphere), less
-  // than the noise: the reflections that then hold are not counted as true,
-  // hence the low precision asked.
+  // axis (before: 0 of 9 at 1 edge, the axes tilted by up to 8 degrees). On
+  // the clean gear, its saw teeth break its mirror planes by at most 0.9
+  // edge, less than the noise: the reflections that then hold are not
+  // counted as true, hence the low precision asked.
   const sd_test::Scene gear = sd_test::gear_scene(18);
   expect_recall_under_noise(gear, 0.5, 6. / 9. - 1e-9, 8, 0.3);
   expect_recall_under_noise(gear, 1., 4. / 9. - 1e-9, 9, 0.2);
@@ -705,33 +704,38 @@ TEST(DetectSymmetries, RemeshedFlatFacedBracketGetsItsPlanesAndAxis)
   expect_brute_force_group_is_found(mesh, "C2v", 2e-3);
 }
 
-TEST(DetectSymmetries, SurfaceOfRevolutionHasAContinuousGroup)
+TEST(DetectSymmetries, SurfacesOfRevolutionHaveContinuousGroups)
 {
   // Every vertical plane of the vase is a mirror, and no horizontal one is:
   // Cinfv, as is and under a similarity. Its mirror normals map the surface
   // at every direction of the circle searched, which is then followed by
-  // doubling steps (testing each direction took 8 s on a noisy gear).
-  const Mesh vase = sd_test::vase();
+  // doubling steps (testing each direction took 8 s on a noisy gear). A
+  // torus adds the horizontal mirror, and the 2-fold axes across: Dinfh
+  // (named Cinfh when the vertical mirrors had no room in the 240 elements
+  // of the finite part, beside the 128 of C64h its turns made).
+  const std::pair<Mesh, std::string> cases[] = {{sd_test::vase(), "Cinfv"}, {sd_test::torus(2., 0.6), "Dinfh"}};
   sd_test::Random rnd(62);
-  for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
-    const Mesh moved = sd_test::transformed(vase, F);
-    std::vector<SD::Symmetry> found;
-    SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
-    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
-    EXPECT_EQ(group.name, "Cinfv") << "trial " << trial;
-    EXPECT_TRUE(group.continuous) << "trial " << trial;
-    const Eigen::Vector3d axis = (F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()).normalized();
-    for(const SD::Symmetry_group::Element& e : group.elements) {
-      const SD::Symmetry& s = found[e.symmetry];
-      if(s.has_plane)
-        EXPECT_LT(std::abs(s.plane_normal.dot(axis)), 0.01) << "a vertical plane, trial " << trial;
-      if(s.has_axis)
-        EXPECT_GT(std::abs(s.axis_direction.dot(axis)), 0.9999) << "the vase's axis, trial " << trial;
+  for(const auto& c : cases)
+    for(int trial = 0; trial < 2; ++trial) {
+      const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                           : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+      const Mesh moved = sd_test::transformed(c.first, F);
+      std::vector<SD::Symmetry> found;
+      SD::Detection_statistics stats;
+      SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+      const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+      EXPECT_EQ(group.name, c.second) << "trial " << trial;
+      EXPECT_TRUE(group.continuous) << "trial " << trial;
+      const Eigen::Vector3d axis = (F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()).normalized();
+      for(const SD::Symmetry_group::Element& e : group.elements) {
+        const SD::Symmetry& s = found[e.symmetry];
+        if(s.has_plane) // vertical, or (the torus) horizontal
+          EXPECT_TRUE(std::abs(s.plane_normal.dot(axis)) < 0.01 || std::abs(s.plane_normal.dot(axis)) > 0.9999)
+              << c.second << ", trial " << trial;
+        if(s.has_axis && s.kind == SD::Symmetry_kind::rotation && s.angle < M_PI - 0.01)
+          EXPECT_GT(std::abs(s.axis_direction.dot(axis)), 0.9999) << c.second << ", trial " << trial;
+      }
     }
-  }
 }
 
 // ---- point groups from ideal generators ------------------------------------

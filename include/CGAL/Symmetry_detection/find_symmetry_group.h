@@ -301,6 +301,26 @@ std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& con
   return principal->direction;
 }
 
+// `elements` of a group that turns continuously about `axis` (through c),
+// with a mirror through the axis and a 2-fold axis across it if they map
+// the surface. With every turn about the axis, one such mirror (2-fold
+// axis) maps it if any does, whatever its direction; but the finite part
+// of the group is capped, and may have no room for it beside the turns
+// found (a torus: 128 elements of C64h, named Cinfh instead of Dinfh).
+template <class Surface>
+std::vector<Eigen::Matrix3d> with_elements_across(const Group_context<Surface>& context,
+                                                  std::vector<Eigen::Matrix3d> elements, const Eigen::Vector3d& c,
+                                                  const Eigen::Vector3d& axis)
+{
+  const Eigen::Vector3d across = axis.unitOrthogonal();
+  const Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity() - 2 * across * across.transpose();
+  const Eigen::Matrix3d half_turn = Eigen::AngleAxisd(M_PI, across).toRotationMatrix();
+  for(const Eigen::Matrix3d& Q : {mirror, half_turn})
+    if(context.maps_at_least(about_point(Q, c), context.global_area))
+      elements.push_back(Q);
+  return elements;
+}
+
 // The mirror normals and 2-fold axes in the plane of the unit vectors a
 // and b (a degenerate eigenspace of the inertia, where any direction may be
 // one) that map the surface, by a search in steps of 0.1 degree: each run
@@ -549,7 +569,8 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>
   group.order = elements.size();
   const std::optional<Eigen::Vector3d> axis = continuous_axis(context, elements, group.center);
   group.continuous = bool(axis);
-  group.name = axis ? continuous_group_name(elements, *axis) : schoenflies_name(elements);
+  group.name = axis ? continuous_group_name(with_elements_across(context, elements, group.center, *axis), *axis)
+                    : schoenflies_name(elements);
   // every element but the identity, with the symmetry that is it (or its
   // inverse); those no vote found become symmetries of their own, unless
   // the group is continuous (its finite part found is arbitrary)
@@ -634,7 +655,10 @@ fraction of its step also maps the surface (a surface of revolution), the
 group is continuous: `Cinf`, `Cinfv` (with a mirror plane containing the
 axis), `Cinfh` (with one across it, or the inversion), `Dinf` (with a
 2-fold axis across it) or `Dinfh`, and its elements are the finite part
-found.
+found. A mirror plane containing the axis and a 2-fold axis across it are
+then also tested directly, through any direction across the axis (with
+every turn about the axis, one maps the surface if any does), since the
+finite part may have no room for them.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
