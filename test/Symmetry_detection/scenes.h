@@ -75,6 +75,23 @@ inline Mesh sphere(double r, int nu = 96, int nv = 48)
   return m;
 }
 
+// A unit sphere displaced along its radius by smooth bumps (direction,
+// height), its z then scaled by `z_scale`.
+inline Mesh bumped_sphere(const std::vector<std::pair<Eigen::Vector3d, double> >& bumps, int nu, int nv,
+                          double z_scale = 1.)
+{
+  Mesh m = sphere(1., nu, nv);
+  for(auto v : m.vertices()) {
+    const K::Point_3& p = m.point(v);
+    const Eigen::Vector3d x = Eigen::Vector3d(p.x(), p.y(), p.z()).normalized();
+    double r = 1.;
+    for(const auto& b : bumps)
+      r += b.second * std::exp(-(x - b.first).squaredNorm() / 0.12);
+    m.point(v) = K::Point_3(r * x.x(), r * x.y(), z_scale * r * x.z());
+  }
+  return m;
+}
+
 // An asymmetric blob: a unit sphere with random smooth bumps (no symmetry;
 // with few bumps, the bare pieces of sphere between them are partially
 // symmetric to each other, so `bumps` large covers them all).
@@ -87,16 +104,26 @@ inline Mesh blob(unsigned seed, int nu = 128, int nv = 64, int n_bumps = 20)
   for(int k = 0; k < n_bumps; ++k)
     bumps.emplace_back(Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized(),
                        uniform(gen) * (k % 2 ? 1. : -0.6));
-  Mesh m = sphere(1., nu, nv);
-  for(auto v : m.vertices()) {
-    const K::Point_3& p = m.point(v);
-    const Eigen::Vector3d x = Eigen::Vector3d(p.x(), p.y(), p.z()).normalized();
-    double r = 1.;
-    for(const auto& b : bumps)
-      r += b.second * std::exp(-(x - b.first).squaredNorm() / 0.12);
-    m.point(v) = K::Point_3(r * x.x(), r * x.y(), r * x.z());
+  return bumped_sphere(bumps, nu, nv);
+}
+
+// A bilateral blob: the bumps of blob() in mirror pairs through z = 0, and
+// flattened along z, so that its mirror plane is normal to its least
+// principal axis (as for many animals: the plane the detector's mirrored copy
+// is taken through).
+inline Mesh bilateral_blob(unsigned seed)
+{
+  std::mt19937_64 gen(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.1, 0.3);
+  std::vector<std::pair<Eigen::Vector3d, double> > bumps;
+  for(int k = 0; k < 10; ++k) {
+    const Eigen::Vector3d b = Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized();
+    const double h = uniform(gen) * (k % 2 ? 1. : -0.6);
+    bumps.emplace_back(b, h);
+    bumps.emplace_back(Eigen::Vector3d(b.x(), b.y(), -b.z()), h);
   }
-  return m;
+  return bumped_sphere(bumps, 128, 64, 0.6);
 }
 
 // Applies x -> A x to every vertex (A a 4x4 similarity).

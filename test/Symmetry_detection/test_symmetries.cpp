@@ -242,6 +242,31 @@ TEST(DetectSymmetries, MirrorPairIsOneReflection)
   }
 }
 
+TEST(DetectSymmetries, MirrorPlaneNormalToTheLeastPrincipalAxisIsTheTopResult)
+{
+  // Its mirror plane is the plane of the reference reflection, so its
+  // mirrored votes are near the identity: they were dropped as trivial, and
+  // the plane came out with the votes at the mode's edge (this shape: 185;
+  // now 1,407).
+  sd_test::Random rnd(50);
+  const Mesh shape = sd_test::bilateral_blob(51);
+  for(int trial = 0; trial < 3; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                               rnd.in_ball(100.));
+    const Eigen::Matrix3d R = F.topLeftCorner<3, 3>() / std::cbrt(F.topLeftCorner<3, 3>().determinant());
+    const Mesh moved = sd_test::transformed(shape, F);
+    const auto found = detect(moved);
+    ASSERT_FALSE(found.empty());
+    EXPECT_EQ(found[0].kind, SD::Symmetry_kind::reflection) << "trial " << trial;
+    EXPECT_GT(std::abs(found[0].plane_normal.dot(R * Eigen::Vector3d::UnitZ())), std::cos(M_PI / 180.)) << "trial " << trial;
+    EXPECT_LT(std::abs((found[0].plane_point - F.topRightCorner<3, 1>()).dot(R * Eigen::Vector3d::UnitZ())),
+              0.01 * diagonal(moved));
+    EXPECT_GT(found[0].area_rel, 0.95);
+    EXPECT_GE(found[0].votes, 400u) << "trial " << trial;
+  }
+}
+
 TEST(DetectSymmetries, RingOfEightCopiesGivesTheFourRotations)
 {
   // 8 copies about an axis through c: rotations by k 45 degrees, k = 1..4

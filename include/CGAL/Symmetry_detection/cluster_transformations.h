@@ -402,8 +402,11 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
           merged = true;
           break;
         }
-      // the identity is no symmetry: nearby samples on one part vote for it
-      const bool trivial = metric.norm(modes[s]) < reach2;
+      // the identity is no symmetry: nearby samples on one part vote for it.
+      // A mirrored mode there is the reference reflection itself, which nearby
+      // samples do not vote for: the mirror plane of a bilateral model is often
+      // the plane normal to its least principal axis.
+      const bool trivial = !mirrored && metric.norm(modes[s]) < reach2;
       if(!merged && !trivial && densities[s] > 0) {
         Cluster c;
         c.center = modes[s];
@@ -468,7 +471,8 @@ from the previous (the grid's features do not see the direction of an axis,
 so a small cluster can share its cells with many scattered votes); each climbs to its mode
 (on an evenly strided subset of at most 100,000 votes), modes
 closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
-identity are dropped (nearby samples of one part vote for it), and every vote
+identity are dropped (nearby samples of one part vote for it; mirrored
+modes there are kept: they are the reference reflection), and every vote
 joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
 and scale parts, which holds exactly the votes that pass the lower bound
 \f$ \alpha|\omega|^2 + \gamma s^2 \le 9\sigma^2 \f$, before any exact
