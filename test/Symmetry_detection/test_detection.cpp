@@ -354,6 +354,50 @@ TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
   }
 }
 
+TEST(PairSamples, SupportGridGivesTheNearestPointWithinItsCell)
+{
+  // Against brute force, on points of a unit sphere (a surface, as the
+  // support is) and on a degenerate set (all points on one segment): where
+  // the nearest point is within the cell size, the grid returns its squared
+  // distance exactly (the k-d tree's); elsewhere, a value above it. Queries
+  // near the surface, off it, far outside the grid, and exactly on points.
+  sd_test::Random rnd(35);
+  std::vector<Eigen::Vector3d> sphere, segment;
+  for(int k = 0; k < 3000; ++k) {
+    sphere.push_back(rnd.unit_vector());
+    segment.push_back(Eigen::Vector3d(rnd.uniform(-1, 1), 0.5, 0.5));
+  }
+  for(const auto* points : {&sphere, &segment})
+    for(double h : {0.01, 0.05, 0.3, 10.}) {
+      const SD::internal::Support_grid grid(*points, h);
+      ASSERT_GE(grid.cell_size(), h);
+      std::size_t within = 0;
+      for(int k = 0; k < 2000; ++k) {
+        const Eigen::Vector3d q = k % 4 == 0   ? (*points)[k % points->size()]
+                                  : k % 4 == 1 ? Eigen::Vector3d((*points)[k].normalized() * (1 + rnd.uniform(-0.05, 0.05)))
+                                  : k % 4 == 2 ? rnd.in_ball(1.5)
+                                               : Eigen::Vector3d(rnd.in_ball(1.) + rnd.unit_vector() * 5.);
+        double brute = std::numeric_limits<double>::infinity();
+        for(const Eigen::Vector3d& p : *points) {
+          const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
+          brute = std::min(brute, dx * dx + dy * dy + dz * dz);
+        }
+        const double d2 = grid.squared_distance_within_cell_size(q);
+        const double h2 = grid.cell_size() * grid.cell_size();
+        if(brute <= h2) {
+          ASSERT_EQ(d2, brute) << "h " << h << " query " << q.transpose();
+          ++within;
+        } else {
+          ASSERT_GT(d2, h2) << "h " << h << " query " << q.transpose();
+        }
+      }
+      EXPECT_GE(within, 500u) << "h " << h; // the queries on the points at least
+    }
+  EXPECT_GT(SD::internal::Support_grid(std::vector<Eigen::Vector3d>(), 0.1).squared_distance_within_cell_size(
+                Eigen::Vector3d::Zero()),
+            1e300);
+}
+
 // ---- mean shift --------------------------------------------------------------
 
 namespace {

@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
+#include <CGAL/Symmetry_detection/internal/support_grid.h>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -78,15 +79,25 @@ inline Pairing_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(
 
 // Mean distance from the patch points mapped by A to the support, or infinity
 // as soon as the mean cannot be below the threshold any more (early exit).
-inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A,
+// The grid answers points near the surface; the tree the others, unless the
+// grid's bound (farther than its cell) already exceeds the budget.
+inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A, const Support_grid& grid,
                           const Pairing_search::Tree& tree, double threshold)
 {
   const double budget = threshold * static_cast<double>(patch.size());
+  const double h = grid.cell_size();
   double sum = 0;
   for(const Eigen::Vector3d& q : patch) {
     const Eigen::Vector3d mapped = A.topLeftCorner<3, 3>() * q + A.topRightCorner<3, 1>();
-    Pairing_search search(tree, to_point(mapped), 1);
-    sum += std::sqrt(search.begin()->second);
+    const double d2 = grid.squared_distance_within_cell_size(mapped);
+    if(d2 <= h * h) {
+      sum += std::sqrt(d2);
+    } else {
+      if(sum + h > budget)
+        return std::numeric_limits<double>::infinity();
+      Pairing_search search(tree, to_point(mapped), 1);
+      sum += std::sqrt(search.begin()->second);
+    }
     if(sum > budget)
       return std::numeric_limits<double>::infinity();
   }
@@ -182,10 +193,14 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   // discriminate: surfaces with the same curvatures agree to second order, so
   // the patch must reach the size of the features; and a wrong alignment
   // fails fastest at the far points, which the early exit uses.
+  std::vector<Eigen::Vector3d> normalised_support;
   std::vector<internal::Pairing_kernel::Point_3> support;
+  normalised_support.reserve(samples.support.size());
   support.reserve(samples.support.size());
-  for(const Eigen::Vector3d& p : samples.support)
-    support.push_back(internal::to_point((p - c) / scale));
+  for(const Eigen::Vector3d& p : samples.support) {
+    normalised_support.push_back((p - c) / scale);
+    support.push_back(internal::to_point(normalised_support.back()));
+  }
   internal::Pairing_search::Tree tree(support.begin(), support.end());
   tree.build();
   const double normalised_area = samples.area / (scale * scale);
@@ -195,6 +210,12 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const double spacing = std::sqrt(normalised_area / static_cast<double>(support.size()) + 4. * noise * noise);
   // two estimates of a curvature may differ by their noise, whatever the curvature
   const double curvature_noise = std::sqrt(2.) * samples.noise.curvature_error * scale;
+  // The patch test's nearest support points come from a grid of cells of 4
+  // accepted distances where a mapped point is near the surface (the same
+  // distances as the tree's). Cells of 1, 2, 4, 8 distances: pairing on
+  // refined_elephant.off in 3.38, 3.20, 2.30, 2.26 s (tree alone: 3.27 s);
+  // 8 doubles it on blade.off, whose flat parts fill the cells.
+  const internal::Support_grid grid(normalised_support, 4. * alignment_tolerance * spacing);
   const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support.size()));
   std::vector<std::vector<Eigen::Vector3d> > patches(n);
   for(std::size_t i = 0; i < n; ++i) {
@@ -280,7 +301,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
           // the symmetry of the input itself (M A for a mirrored pair) must map
           // the source patch onto the surface
           Eigen::Matrix4d symmetry_normalised = mirrored ? Eigen::Matrix4d(mirror_normalised * A) : A;
-          const double error = internal::patch_error(patches[i], symmetry_normalised, tree, alignment_tolerance * spacing);
+          const double error = internal::patch_error(patches[i], symmetry_normalised, grid, tree, alignment_tolerance * spacing);
           if(!(error <= alignment_tolerance * spacing)) {
             ++counts[slot].alignment;
             continue;
@@ -294,7 +315,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
           if(!mirrored && w == 1. && R.trace() > 1. + 2. * std::cos(translation_snap_angle)) {
             Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
             shift.topRightCorner<3, 1>() = pb - pa;
-            if(internal::patch_error(patches[i], shift, tree, alignment_tolerance * spacing) <= alignment_tolerance * spacing) {
+            if(internal::patch_error(patches[i], shift, grid, tree, alignment_tolerance * spacing) <= alignment_tolerance * spacing) {
               A = shift;
               symmetry_normalised = shift;
             }
@@ -325,8 +346,13 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     }
     return true;
   });
+  std::size_t total = 0;
+  for(const std::vector<Transformation>& votes : found)
+    total += votes.size();
+  cloud.transformations.reserve(total);
   for(std::size_t slot = 0; slot < n_sources; ++slot) {
     cloud.transformations.insert(cloud.transformations.end(), found[slot].begin(), found[slot].end());
+    std::vector<Transformation>().swap(found[slot]); // each vote held twice at most briefly
     cloud.pairs_tested += counts[slot].tested;
     cloud.rejected_signature += counts[slot].signature;
     cloud.rejected_alignment += counts[slot].alignment;
