@@ -352,7 +352,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   cloud.transformations.reserve(total);
   for(std::size_t slot = 0; slot < n_sources; ++slot) {
     cloud.transformations.insert(cloud.transformations.end(), found[slot].begin(), found[slot].end());
-    std::vector<Transformation>().swap(found[slot]); // each vote held twice at most briefly
+    std::vector<Transformation>().swap(found[slot]); // frees each slot once copied
     cloud.pairs_tested += counts[slot].tested;
     cloud.rejected_signature += counts[slot].signature;
     cloud.rejected_alignment += counts[slot].alignment;
