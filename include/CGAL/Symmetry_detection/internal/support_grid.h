@@ -34,12 +34,12 @@ public:
   {
     if(points.empty())
       return;
-    m_min = m_max = points.front();
+    Eigen::Vector3d upper = m_min = points.front();
     for(const Eigen::Vector3d& p : points) {
       m_min = m_min.cwiseMin(p);
-      m_max = m_max.cwiseMax(p);
+      upper = upper.cwiseMax(p);
     }
-    const Eigen::Vector3d extent = m_max - m_min;
+    const Eigen::Vector3d extent = upper - m_min;
     const double max_cells = double(1 << 21);
     m_h = (std::max)(h, std::cbrt(((extent / h).array() + 1.).prod() / max_cells) * h);
     if(!(m_h > 0))
@@ -115,7 +115,7 @@ private:
     return static_cast<std::size_t>((index[2] * m_n[1] + index[1]) * m_n[0] + index[0]);
   }
 
-  Eigen::Vector3d m_min, m_max;
+  Eigen::Vector3d m_min;
   double m_h = 1;
   std::int64_t m_n[3] = {1, 1, 1};
   std::vector<std::uint32_t> m_start;
