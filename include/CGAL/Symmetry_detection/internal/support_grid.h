@@ -23,10 +23,10 @@ namespace Symmetry_detection {
 namespace internal {
 
 // Points bucketed in cubic cells of side h (at most 2^21 cells: h grows on
-// large extents), cells stored x-fastest with their points contiguous, so
-// the 27 cells around a query are 9 contiguous runs. A point outside those
-// 27 cells is farther than h from the query, so a nearest point found
-// within h there is the nearest point.
+// large extents), each cell's points contiguous. A query scans its own cell,
+// then those of the 26 around it that could hold a nearer point. A point
+// outside those 27 cells is farther than h from the query, so a nearest
+// point found within h there is the nearest point.
 class Support_grid
 {
 public:
