@@ -133,7 +133,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
       region = grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
     // corrections of slides the votes and the refinement leave in (gears)
-    drop_axial_slide(surface, T, region, seeds, tolerance, samples.scale);
+    drop_axial_slide(surface, T, region, seeds, tolerance, samples.scale, !rigid_only);
     fix_weak_slide(surface, T, region, seeds, probes_faces, tolerance, !rigid_only);
     s.votes = cluster.members.size();
     return context.measure(T, region, s);
@@ -385,7 +385,7 @@ face tested per cell, and the regions of the symmetries found are resolved
 to faces at the end, testing those of the cells at their border), the transformation is refined on it (ICP on about 500 of its faces, keeping a
 reflection a reflection) and the region regrown; a screw (glide reflection)
 whose rotation (reflection) alone holds on a region at least as large becomes
-that rotation (reflection), since refinement cannot fix a slide that only
+that rotation (reflection), refined on that region, since refinement cannot fix a slide that only
 small parts of the region resist (the end faces of a gear); the RMS error and area are
 measured there. Symmetries whose region (or its image, if smaller) covers
 less than `minimum_area_ratio` of the surface are dropped, and so are accidental partial symmetries: those

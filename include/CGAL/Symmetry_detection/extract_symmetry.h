@@ -557,10 +557,13 @@ bool weak_motion(const Surface& surface, const Eigen::Matrix4d& T, const std::ve
 // a rotation (in the plane of a reflection), which refinement may then keep:
 // a screw (glide reflection) T becomes the rotation (reflection) without it
 // when that grows a region at least as large from the seeds (the end faces
-// hold it). `length` is the input's scale (for the classification).
+// hold it); it is then refined on that region, which may be much larger than
+// the one the slide was refined on (pinion.off's rotation by 144 degrees:
+// 46 faces, and its axis left 2.4 mrad off), and the region regrown.
+// `length` is the input's scale (for the classification).
 template <class Surface>
 void drop_axial_slide(const Surface& surface, Eigen::Matrix4d& T, std::vector<std::size_t>& region,
-                      const std::vector<std::size_t>& seeds, double tolerance, double length)
+                      const std::vector<std::size_t>& seeds, double tolerance, double length, bool with_scale)
 {
   Symmetry probe;
   probe.matrix = T;
@@ -571,8 +574,8 @@ void drop_axial_slide(const Surface& surface, Eigen::Matrix4d& T, std::vector<st
   simpler.topRightCorner<3, 1>() -= probe.vector;
   std::vector<std::size_t> other = grow_region(surface, simpler, seeds, tolerance);
   if(area_of(surface, other) >= area_of(surface, region)) {
-    T = simpler;
-    region = std::move(other);
+    T = refine(surface, simpler, region_points(surface, other), with_scale, 5);
+    region = grow_region(surface, T, seeds, tolerance);
   }
 }
 
