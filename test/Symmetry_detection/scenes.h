@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -157,27 +158,41 @@ inline Mesh copies(const Mesh& shape, const std::vector<Eigen::Matrix4d>& placem
   return m;
 }
 
-// A flat-faced L bracket: the L of two legs of length `leg` and thickness
-// `thickness` in the xy plane (symmetric about x = y), extruded over z in
-// [-width/2, width/2]; closed, outward-oriented, triangulated. Its group is
-// C2v: the planes x = y and z = 0, and the 2-fold axis where they meet.
-inline Mesh bracket(double leg, double thickness, double width)
+// A prism: the simple polygon `polygon` (counter-clockwise in the xy plane)
+// extruded over z in [-width/2, width/2]; closed, outward-oriented,
+// triangulated, flat-faced. Its plane z = 0 is a mirror.
+inline Mesh prism(const std::vector<std::array<double, 2> >& polygon, double width)
 {
-  const double L[6][2] = {{0, 0}, {leg, 0}, {leg, thickness}, {thickness, thickness}, {thickness, leg}, {0, leg}};
   Mesh m;
   std::vector<Mesh::Vertex_index> bottom, top;
-  for(const auto& p : L) {
+  for(const auto& p : polygon) {
     bottom.push_back(m.add_vertex(K::Point_3(p[0], p[1], -width / 2)));
     top.push_back(m.add_vertex(K::Point_3(p[0], p[1], width / 2)));
   }
   m.add_face(top); // counter-clockwise seen from +z
   m.add_face(std::vector<Mesh::Vertex_index>(bottom.rbegin(), bottom.rend()));
-  for(int i = 0; i < 6; ++i) {
-    const int j = (i + 1) % 6;
+  for(std::size_t i = 0; i < polygon.size(); ++i) {
+    const std::size_t j = (i + 1) % polygon.size();
     m.add_face(bottom[i], bottom[j], top[j], top[i]);
   }
   CGAL::Polygon_mesh_processing::triangulate_faces(m);
   return m;
+}
+
+// A flat-faced L bracket: the L of two legs of length `leg` and thickness
+// `thickness` in the xy plane (symmetric about x = y), extruded over z in
+// [-width/2, width/2]. Its group is C2v: the planes x = y and z = 0, and the
+// 2-fold axis where they meet.
+inline Mesh bracket(double leg, double thickness, double width)
+{
+  return prism({{0, 0}, {leg, 0}, {leg, thickness}, {thickness, thickness}, {thickness, leg}, {0, leg}}, width);
+}
+
+// A flat-faced CAD part whose only symmetry is its mirror plane z = 0: an L
+// of unequal legs with a step.
+inline Mesh stepped_bracket()
+{
+  return prism({{0, 0}, {3, 0}, {3, 0.5}, {1.2, 0.5}, {1.2, 1.1}, {0.5, 1.1}, {0.5, 2}, {0, 2}}, 1.5);
 }
 
 // ---- orbit scenes -----------------------------------------------------------

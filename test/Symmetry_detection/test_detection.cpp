@@ -190,6 +190,64 @@ TEST(SurfaceBoundary, EdgesOfOneTriangleOnlyComparedByPosition)
   EXPECT_EQ(SD::internal::Surface_boundary(split).size(), 4u + 2u); // the square's 4, the extra triangle's 2 others
 }
 
+TEST(SampleSurface, CornersOfSharpEdgesCarryExactFrames)
+{
+  // The L bracket's 12 vertices each join 3 sharp edges (its faces' own
+  // diagonals are smooth): 36 corner samples, whose d_max is an edge across
+  // the normal. Under a similarity they move with the mesh, in the same
+  // order; as a soup they are the same; a smooth torus has none, nor the
+  // bracket if no edge is sharper than 100 degrees.
+  const Mesh m = sd_test::bracket(3., 0.5, 2.);
+  const SD::Sample_set a = SD::sample_surface(m, SDP::number_of_samples(400));
+  ASSERT_EQ(a.corners, 36u);
+  ASSERT_GE(a.samples.size(), a.corners);
+  for(std::size_t i = a.samples.size() - a.corners; i < a.samples.size(); ++i) {
+    const SD::Sample& s = a.samples[i];
+    ASSERT_TRUE(s.is_corner());
+    EXPECT_EQ(s.corner.sharp_edges, 3u);
+    EXPECT_NEAR(std::abs(s.point.z()), 1., 1e-12);
+    EXPECT_NEAR(s.normal.norm(), 1., 1e-12);
+    EXPECT_NEAR(s.d_max.dot(s.normal), 0., 1e-12);
+    EXPECT_NEAR((s.d_min - s.normal.cross(s.d_max)).norm(), 0., 1e-12);
+    // the edge: along an axis, at edge_angle from the normal
+    bool along_an_edge = false;
+    for(int axis = 0; axis < 3; ++axis)
+      for(double sign : {-1., 1.}) {
+        const Eigen::Vector3d e = sign * Eigen::Vector3d::Unit(axis);
+        const Eigen::Vector3d d = (e - e.dot(s.normal) * s.normal).normalized();
+        along_an_edge |= (d - s.d_max).norm() < 1e-9 && std::abs(std::acos(e.dot(s.normal)) - s.corner.edge_angle) < 1e-9;
+      }
+    EXPECT_TRUE(along_an_edge) << i;
+    EXPECT_GT(s.corner.cone_angle, 0.);
+  }
+  sd_test::Random rnd(8);
+  const Eigen::Matrix3d R = rnd.rotation();
+  const Eigen::Matrix4d A = sd_test::similarity(30., R, rnd.in_ball(100.));
+  const SD::Sample_set b = SD::sample_surface(sd_test::transformed(m, A), SDP::number_of_samples(400));
+  ASSERT_EQ(b.corners, a.corners);
+  for(std::size_t k = 1; k <= a.corners; ++k) {
+    const SD::Sample &s = a.samples[a.samples.size() - k], &t = b.samples[b.samples.size() - k];
+    ASSERT_LE((t.point - (A * s.point.homogeneous()).head<3>()).norm(), 1e-9 * 30. * 100.);
+    ASSERT_LE((t.normal - R * s.normal).norm(), 1e-9);
+    ASSERT_LE((t.d_max - R * s.d_max).norm(), 1e-9);
+    ASSERT_NEAR(t.corner.edge_angle, s.corner.edge_angle, 1e-9);
+    ASSERT_NEAR(t.corner.cone_angle, s.corner.cone_angle, 1e-9);
+  }
+  Mesh soup;
+  for(auto f : m.faces()) {
+    std::vector<Mesh::Vertex_index> own;
+    for(auto v : m.vertices_around_face(m.halfedge(f)))
+      own.push_back(soup.add_vertex(m.point(v)));
+    soup.add_face(own);
+  }
+  const SD::Sample_set c = SD::sample_surface(soup, SDP::number_of_samples(400));
+  ASSERT_EQ(c.corners, a.corners);
+  for(std::size_t k = 1; k <= a.corners; ++k)
+    ASSERT_EQ(c.samples[c.samples.size() - k].d_max, a.samples[a.samples.size() - k].d_max);
+  EXPECT_EQ(SD::sample_surface(sd_test::torus(2., 0.6), SDP::number_of_samples(400)).corners, 0u);
+  EXPECT_EQ(SD::sample_surface(m, SDP::sharp_angle(100., SDP::number_of_samples(400))).corners, 0u);
+}
+
 TEST(SampleSurface, RealMeshFromCgalDataSet)
 {
   Mesh m;
@@ -198,7 +256,8 @@ TEST(SampleSurface, RealMeshFromCgalDataSet)
   EXPECT_EQ(set.drawn, 2000u);
   EXPECT_GT(set.samples.size(), 200u); // fandisk is mostly flat, with curved parts
   EXPECT_GT(set.pruned_flat, 200u);
-  EXPECT_EQ(set.samples.size() + set.pruned_flat + set.pruned_umbilic + set.pruned_degenerate, set.drawn);
+  EXPECT_EQ(set.samples.size() - set.corners + set.pruned_flat + set.pruned_umbilic + set.pruned_degenerate, set.drawn);
+  EXPECT_GT(set.corners, 20u); // where its flat faces meet
 }
 
 TEST(SampleSurface, RejectsBadInput)
@@ -230,7 +289,8 @@ TEST(SampleSurface, OneTriangleIsBoundedAndFlat)
   Mesh m;
   m.add_face(m.add_vertex({0, 0, 0}), m.add_vertex({1, 0, 0}), m.add_vertex({0, 1, 0}));
   const auto set = SD::sample_surface(m, SDP::number_of_samples(50));
-  EXPECT_EQ(set.samples.size(), 0u);
+  EXPECT_EQ(set.samples.size(), 6u); // its corners, 2 boundary edges each
+  EXPECT_EQ(set.corners, 6u);
   EXPECT_EQ(set.pruned_flat + set.pruned_degenerate, 50u);
 }
 

@@ -716,9 +716,10 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-// A CAD part with flat faces only (no sample survives the flatness pruning),
-// remeshed so that its two halves are tessellated differently, its sharp
-// edges kept: the axes of its inertia give its planes and axis.
+// A CAD part with flat faces only (no curvature sample survives the flatness
+// pruning, its 12 corners carry samples), remeshed so that its two halves
+// are tessellated differently, its sharp edges kept: the axes of its inertia
+// give its planes and axis.
 TEST(DetectSymmetries, RemeshedFlatFacedBracketGetsItsPlanesAndAxis)
 {
   Mesh mesh = sd_test::bracket(3., 0.5, 2.);
@@ -727,6 +728,44 @@ TEST(DetectSymmetries, RemeshedFlatFacedBracketGetsItsPlanesAndAxis)
   CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(mesh), 0.2, mesh, CGAL::parameters::edge_is_constrained_map(is_sharp));
   ASSERT_GT(mesh.number_of_faces(), 1000u);
   expect_brute_force_group_is_found(mesh, "C2v", 2e-3);
+}
+
+// Copies of a flat-faced part, each remeshed its own way (sharp edges kept):
+// no curvature sample survives on the flat faces, and the transformations
+// between the copies, and the copies' mirror planes, come from the samples
+// at their corners. As is and under a similarity; ground truth from the
+// placements.
+TEST(DetectSymmetries, CopiesOfAFlatFacedPartAreFoundFromTheirCorners)
+{
+  const Mesh part = sd_test::stepped_bracket();
+  Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
+  mirror(2, 2) = -1;
+  const std::vector<Eigen::Matrix4d> P = sd_test::random_placements(31, 3);
+  sd_test::Scene clean;
+  for(std::size_t a = 0; a < P.size(); ++a) {
+    Mesh copy = sd_test::transformed(part, P[a]);
+    auto is_sharp = get(CGAL::edge_is_feature, copy);
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(copy, 60., is_sharp);
+    CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(copy), 0.1 + 0.03 * a, copy,
+                                                       CGAL::parameters::edge_is_constrained_map(is_sharp));
+    copy.collect_garbage();
+    clean.mesh.join(copy);
+    for(std::size_t b = 0; b < P.size(); ++b) {
+      const std::vector<Eigen::Vector3d> source = points_of(sd_test::transformed(part, P[a]));
+      if(a != b)
+        clean.add_truth(P[b] * P[a].inverse(), source);
+      clean.add_truth(P[b] * mirror * P[a].inverse(), source);
+    }
+  }
+  ASSERT_EQ(clean.truth.size(), 9u); // 3 motions, 3 mirror planes, 3 mirrored motions
+  sd_test::Random rnd(32);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity() : sd_test::similarity(0.1, rnd.rotation(), rnd.in_ball(100.));
+    const sd_test::Scene scene = clean.transformed_by(F);
+    const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh, 1)), scene);
+    EXPECT_GE(score.found, 8u) << "trial " << trial << ": " << score.found << " of " << score.truths;
+    EXPECT_GE(score.precision(), 0.6) << "trial " << trial;
+  }
 }
 
 TEST(DetectSymmetries, SurfacesOfRevolutionHaveContinuousGroups)

@@ -33,6 +33,20 @@ struct Sample
   double k_max = 0;       ///< maximal principal curvature
   double k_min = 0;       ///< minimal principal curvature
   std::size_t face = 0;   ///< index of the face (or point) the sample comes from
+  /// What fixes the frame of a sample at a corner of sharp edges, where flat
+  /// parts meet (see `sample_surface()`): `d_max` is then one of the edges,
+  /// projected normal to `normal`, the angle-weighted normal of the corner's
+  /// faces, and the curvatures are 0. Corner samples pair with corner
+  /// samples only, and these are their signature.
+  struct Corner
+  {
+    std::size_t sharp_edges = 0; ///< sharp edges at the corner; 0 for a sample of the smooth surface
+    double edge_angle = 0;       ///< angle between the edge and `normal` (radians)
+    double cone_angle = 0;       ///< sum of the angles of the faces at the corner (radians)
+  };
+  Corner corner; ///< the corner's signature, if the sample is at one
+  /// whether the sample is at a corner of sharp edges
+  bool is_corner() const { return corner.sharp_edges > 0; }
 };
 
 /*!
@@ -42,7 +56,8 @@ struct Sample
 */
 struct Sample_set
 {
-  std::vector<Sample> samples;     ///< kept samples, in drawing order
+  std::vector<Sample> samples;     ///< kept samples, in drawing order, then the corner samples
+  std::size_t corners = 0;         ///< corner samples (the last ones of `samples`)
   std::size_t drawn = 0;           ///< samples drawn before pruning
   std::size_t pruned_umbilic = 0;  ///< pruned because \f$ |k_{min}/k_{max}| \f$ exceeded the umbilic ratio
   std::size_t pruned_flat = 0;     ///< pruned because both curvatures are negligible

@@ -33,7 +33,8 @@ namespace Symmetry_detection {
 */
 struct Detection_statistics
 {
-  std::size_t samples = 0;         ///< samples kept after pruning
+  std::size_t samples = 0;         ///< samples kept after pruning, corner samples included
+  std::size_t corner_samples = 0;  ///< samples at corners of sharp edges (`Sample_set::corners`)
   std::size_t pairs = 0;           ///< frame alignments tried
   std::size_t transformations = 0; ///< votes in the cloud
   std::size_t clusters = 0;        ///< modes found by mean shift
@@ -304,6 +305,7 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   auto t1 = Clock::now();
   stats.timings_ms[0] = ms(t0, t1);
   stats.samples = samples.samples.size();
+  stats.corner_samples = samples.corners;
   stats.scale = samples.scale;
   stats.noise_level = samples.noise.level;
   stats.number_of_neighbors = samples.noise.number_of_neighbors;

@@ -104,6 +104,15 @@ inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen
   return patch.empty() ? 0. : sum / static_cast<double>(patch.size());
 }
 
+// The signature of corner samples: the same number of sharp edges, and the
+// same angles (the edge's to the normal, the faces' sum) within 0.15 rad,
+// which a similarity keeps.
+inline bool corners_agree(const Sample::Corner& a, const Sample::Corner& b)
+{
+  return a.sharp_edges == b.sharp_edges && std::abs(a.edge_angle - b.edge_angle) <= 0.15 &&
+         std::abs(a.cone_angle - b.cone_angle) <= 0.15;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -112,7 +121,7 @@ inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen
 
 proposes candidate symmetries from pairs of samples (Shi et al. 2016, Sec. 5.1, steps 2 and 4).
 
-Each sample of a random subset \f$ P' \f$ of `samples` (\f$ |P'| = |P| / 5 \f$)
+Each sample of a random subset \f$ P' \f$ of the surface samples (\f$ |P'| = |P| / 5 \f$)
 is paired with every sample of \f$ P \f$ and with every sample of the mirrored
 copy of \f$ P \f$ (the input reflected through a fixed plane): the
 transformation aligns the two local frames, for both sign choices of the
@@ -124,6 +133,10 @@ when its curvatures agree (the cheap signature test of Mitra et al. 2006) and
 when the neighbouring patch of the source, mapped by the transformation,
 lies on the surface near the target (mean distance to the support sampling
 over a patch of about 9 support spacings, the paper's alignment error).
+Corner samples (`Sample::is_corner()`) are all sources, and pair with
+corner samples only: as rigid motions, with the one frame their edge fixes,
+when their `Sample::Corner` signatures agree (as many sharp edges, angles
+within 0.15 radians); the patch test is the same.
 Both tests widen with the noise that `sample_surface()` measured: the
 curvatures may also differ by \f$ \sqrt{2} \f$ times their noise's standard
 error, and the accepted patch distance is `alignment_tolerance` times
@@ -228,15 +241,20 @@ Transformation_cloud pair_samples(const Sample_set& samples,
       patches[i].push_back(near[k - 1]);
   }
 
-  // P', by a seeded partial Fisher-Yates shuffle.
+  // P', by a seeded partial Fisher-Yates shuffle of the surface samples;
+  // corner samples are few and exact: every one is a source.
+  const std::size_t n_surface = n - samples.corners;
   internal::Random_generator rng(seed);
-  std::vector<std::size_t> order(n);
+  std::vector<std::size_t> order(n_surface);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  const std::size_t n_sources = (std::max<std::size_t>)(1, n / 5);
-  for(std::size_t k = 0; k < n_sources; ++k)
-    std::swap(order[k], order[k + rng.index(n - k)]);
-  std::vector<std::size_t> sources(order.begin(), order.begin() + n_sources);
+  const std::size_t n_drawn = n_surface == 0 ? 0 : (std::max<std::size_t>)(1, n_surface / 5);
+  for(std::size_t k = 0; k < n_drawn; ++k)
+    std::swap(order[k], order[k + rng.index(n_surface - k)]);
+  std::vector<std::size_t> sources(order.begin(), order.begin() + n_drawn);
   std::sort(sources.begin(), sources.end());
+  for(std::size_t i = n_surface; i < n; ++i)
+    sources.push_back(i);
+  const std::size_t n_sources = sources.size();
 
   // Frames in normalised coordinates; the mirrored frame negates d_min to stay direct.
   const Eigen::Matrix3d M3 = cloud.mirror.topLeftCorner<3, 3>();
@@ -262,12 +280,21 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     const Eigen::Vector3d pa = (a.point - c) / scale;
     const Eigen::Matrix3d Fa = frame(a, false);
     const double ka = std::hypot(a.k_max, a.k_min) * scale;
+    // surface samples pair with surface samples, corners with corners
+    const std::size_t j_begin = a.is_corner() ? n_surface : 0, j_end = a.is_corner() ? n : n_surface;
     for(int pass = 0; pass < (reflections ? 2 : 1); ++pass) {
       const bool mirrored = pass == 1;
-      for(std::size_t j = 0; j < n; ++j) {
+      for(std::size_t j = j_begin; j < j_end; ++j) {
         if(j == i && !mirrored)
           continue;
         const Sample& b = P[j];
+        if(a.is_corner()) {
+          ++counts[slot].tested;
+          if(!internal::corners_agree(a.corner, b.corner)) {
+            ++counts[slot].signature;
+            continue;
+          }
+        }
         // signature: same curvatures, up to the scale of the transformation.
         // The curvature ratio is a noisy scale estimate (about 10%), which
         // would smear every rigid symmetry's votes along s: a pair whose
@@ -278,9 +305,10 @@ Transformation_cloud pair_samples(const Sample_set& samples,
           return std::abs(a.k_max * scale - w * b.k_max * scale) <= tolerance &&
                  std::abs(a.k_min * scale - w * b.k_min * scale) <= tolerance;
         };
-        const double w = rigid_only || agree(1.) ? 1. : ka / kb;
-        counts[slot].tested += 2;
-        if(!agree(w)) {
+        const double w = rigid_only || a.is_corner() || agree(1.) ? 1. : ka / kb;
+        if(!a.is_corner())
+          counts[slot].tested += 2;
+        if(!a.is_corner() && !agree(w)) {
           counts[slot].signature += 2;
           continue;
         }
@@ -292,8 +320,9 @@ Transformation_cloud pair_samples(const Sample_set& samples,
         // choice comes first depends on the input's frame: the kept candidates
         // of a pair are emitted by decreasing trace of the symmetry's linear
         // part, which conjugation does not change.
+        // (a corner's frame has no sign choice: its d_max is an edge)
         const std::size_t first = found[slot].size();
-        for(int sign = 1; sign >= -1; sign -= 2) {
+        for(int sign = 1; sign >= (a.is_corner() ? 1 : -1); sign -= 2) {
           const Eigen::Matrix3d R = Fb * Eigen::Vector3d(sign, sign, 1).asDiagonal() * Fa.transpose();
           Eigen::Matrix4d A = Eigen::Matrix4d::Identity(); // normalised, proper
           A.topLeftCorner<3, 3>() = w * R;

@@ -17,6 +17,7 @@ namespace internal_np {
 enum umbilic_ratio_t { umbilic_ratio };
 enum number_of_neighbors_t { number_of_neighbors };
 enum flatness_threshold_t { flatness_threshold };
+enum sharp_angle_t { sharp_angle };
 enum rigid_only_t { rigid_only };
 enum reflections_t { reflections };
 enum curvature_tolerance_t { curvature_tolerance };
@@ -50,6 +51,7 @@ constexpr std::size_t number_of_samples = 2000;   ///< `number_of_samples`
 constexpr std::size_t number_of_neighbors = 32;   ///< `number_of_neighbors`
 constexpr double umbilic_ratio = 0.75;            ///< `umbilic_ratio`
 constexpr double flatness_threshold = 0.05;       ///< `flatness_threshold`
+constexpr double sharp_angle = 30;                ///< `sharp_angle` (degrees)
 constexpr double curvature_tolerance = 0.15;      ///< `curvature_tolerance`
 constexpr double alignment_tolerance = 1.0;       ///< `alignment_tolerance`
 constexpr double kernel_size_ratio = 0.02;        ///< `kernel_size_ratio`
@@ -82,6 +84,9 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(umbilic_ratio)
 CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_neighbors)
 /// samples whose largest \f$ |k| \f$ times the input's scale is below this are flat (pruned). Default 0.05.
 CGAL_SYMMETRY_DETECTION_PARAMETER(flatness_threshold)
+/// angle, in degrees, by which the normals of an edge's two faces must differ
+/// for the edge to be sharp (its ends may then carry corner samples). Default 30.
+CGAL_SYMMETRY_DETECTION_PARAMETER(sharp_angle)
 
 /// restrict the detection to rigid motions (scale 1). Default `false` (similarities).
 CGAL_SYMMETRY_DETECTION_PARAMETER(rigid_only)

@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/internal/random.h>
 
 #include <CGAL/Symmetry_detection/internal/component_density.h>
+#include <CGAL/Symmetry_detection/internal/feature_corners.h>
 #include <CGAL/Symmetry_detection/internal/jet_frames.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -86,6 +87,28 @@ void point_set_coordinates(const PointRange& points, const NamedParameters& np, 
   if(positions.empty())
     throw std::invalid_argument("sample_surface: the point set is empty");
 }
+// Appends the samples at corners of sharp edges (`Feature_corners`), at most
+// a quarter of the samples drawn, unless noise tilts the faces' normals by
+// the sharp angle: noise of a tenth of the mean edge length already makes
+// corners of random vertices on flat parts, whose votes would be the flat
+// parts' continuum of near-symmetries.
+template <class Triangle>
+void add_corner_samples(const std::vector<Triangle>& triangles, const std::vector<std::array<Eigen::Vector3d, 3> >& corners,
+                        const Sampling_parameters& p, Sample_set& result)
+{
+  double edges = 0;
+  std::vector<Eigen::Vector3d> normals;
+  for(const Triangle& t : triangles) {
+    edges += (t.b - t.a).norm() + (t.c - t.b).norm() + (t.a - t.c).norm();
+    normals.push_back(t.normal);
+  }
+  if(!(result.noise.level <= 0.1 * edges / static_cast<double>(3 * triangles.size())))
+    return;
+  const std::vector<Sample> at_corners = Feature_corners(corners, normals, p.sharp_angle * CGAL_PI / 180.).samples(p.n_samples / 4);
+  result.samples.insert(result.samples.end(), at_corners.begin(), at_corners.end());
+  result.corners = at_corners.size();
+}
+
 } // namespace internal
 /// \endcond
 
@@ -135,6 +158,20 @@ principal directions are unreliable.
   Mitra et al. 2006), flat ones (\f$ \max |k| \cdot \mathrm{scale} < \phi \f$)
   and those whose fit is degenerate. Both tests are invariant under
   similarities of the input.
+- *Corners* of sharp edges, where flat parts (all pruned) meet, carry
+  samples of their own, appended after the others (`Sample_set::corners`;
+  `Sample::Corner`): a vertex where three or more sharp edges meet, or two
+  at an angle of less than 160 degrees, gives one sample per sharp edge
+  there, whose `d_max` is the edge across the angle-weighted normal of the
+  corner's faces. An edge is sharp when its faces' normals differ by more
+  than `sharp_angle`, or when it has one face or more than two; edges are
+  compared by position, so a triangle soup has the corners of the mesh. A
+  vertex with an edge that is neither sharp nor smooth (its normals differ by
+  between a third of `sharp_angle` and `sharp_angle`) is no corner: on a
+  coarse mesh of an organic shape edges of every angle meet. At most
+  `number_of_samples` / 4 corner samples are kept, evenly strided in the
+  order of the faces; none when the noise level exceeds a tenth of the mean
+  edge length (it then tilts faces by the sharp angle).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`: the curvature fits run in parallel with TBB;
@@ -152,6 +189,7 @@ the result does not depend on it.
 \cgalParam{`degree_monge`, degree of the Monge form, `std::size_t`, 2}
 \cgalParam{`parameters::umbilic_ratio`, \f$ \rho \f$, `double`, 0.75}
 \cgalParam{`parameters::flatness_threshold`, \f$ \phi \f$, `double`, 0.05}
+\cgalParam{`parameters::sharp_angle`, angle between the normals of a sharp edge's faces\, in degrees, `double`, 30}
 \cgalNamedParamsEnd
 
 \throws std::invalid_argument if the mesh has no face, a face that is not a
@@ -259,6 +297,8 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   for(std::size_t i = 0; i < n_samples; ++i)
     orientation[i] = triangles[drawn[i].face].normal;
   internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, mesh_vertex_noise(mesh, vpm, p, result.scale));
+
+  add_corner_samples(triangles, corners, p, result);
   return result;
 }
 
@@ -277,7 +317,8 @@ is the point set itself, or a seeded random subset of
 of samples), so that the fits cover the same relative neighbourhood as on a
 mesh. Samples are drawn among the support points with probability
 proportional to their area, and `Sample::face` is the index of the point in
-`points` (in iteration order).
+`points` (in iteration order). A point set has no edges, hence no corner
+samples (`sharp_angle` is not used).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.

@@ -38,7 +38,7 @@ struct Sampling_parameters
 {
   std::size_t n_samples, n_neighbors, degree_fitting, degree_monge;
   unsigned int seed;
-  double umbilic_ratio, flatness;
+  double umbilic_ratio, flatness, sharp_angle;
 
   template <class NamedParameters>
   explicit Sampling_parameters(const NamedParameters& np)
@@ -52,6 +52,7 @@ struct Sampling_parameters
     degree_monge = choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), 2);
     umbilic_ratio = choose_parameter(get_parameter(np, internal_np::umbilic_ratio), parameters::defaults::umbilic_ratio);
     flatness = choose_parameter(get_parameter(np, internal_np::flatness_threshold), parameters::defaults::flatness_threshold);
+    sharp_angle = choose_parameter(get_parameter(np, internal_np::sharp_angle), parameters::defaults::sharp_angle);
     if(n_samples == 0)
       throw std::invalid_argument("sample_surface: number_of_samples must be positive");
     if(degree_monge < 1 || degree_fitting < degree_monge || degree_fitting > 4)
@@ -60,6 +61,8 @@ struct Sampling_parameters
       throw std::invalid_argument("sample_surface: number_of_neighbors is too small for the jet degree");
     if(!(umbilic_ratio > 0 && umbilic_ratio <= 1) || !(flatness >= 0))
       throw std::invalid_argument("sample_surface: umbilic_ratio must be in (0, 1], flatness_threshold >= 0");
+    if(!(sharp_angle > 0 && sharp_angle < 180))
+      throw std::invalid_argument("sample_surface: sharp_angle must be in (0, 180) degrees");
   }
   std::size_t min_points() const { return (degree_fitting + 1) * (degree_fitting + 2) / 2; }
   // support points for the jet fits: k nearest of them cover a disk whose

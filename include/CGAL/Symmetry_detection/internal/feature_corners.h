@@ -1,0 +1,215 @@
+// Copyright (c) 2026 CGAL Symmetry_detection contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_FEATURE_CORNERS_H
+#define CGAL_SYMMETRY_DETECTION_INTERNAL_FEATURE_CORNERS_H
+
+#include <CGAL/Symmetry_detection/Sample_set.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_detection {
+namespace internal {
+
+// Samples at the corners of sharp edges, where flat parts (which carry no
+// curvature frame) still fix a frame: the vertices where three or more sharp
+// edges meet, or two at an angle (a sheet's corner). An edge is sharp when
+// its two triangles' normals differ by more than `sharp_angle`, or when it
+// has one triangle (a boundary) or more than two; edges and vertices are
+// compared by position, so that a triangle soup is handled like a mesh.
+//
+// Each corner gives one sample per sharp edge there: its normal comes from
+// the corner's sharp edges (`corner_axis()`), `d_max` is the edge's
+// direction in the plane normal to it, so that the frame, hence the
+// transformation of a pair, is exact (no fit, no sign choice). The corners
+// come in the order of the triangles (which moving the input keeps), at most
+// `max_samples` samples, evenly strided.
+class Feature_corners
+{
+public:
+  Feature_corners(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles,
+                  const std::vector<Eigen::Vector3d>& normals, double sharp_angle)
+    : m_triangles(triangles), m_normals(normals), m_cos_sharp(std::cos(sharp_angle)), m_cos_smooth(std::cos(sharp_angle / 3))
+  {
+    number_positions();
+    find_sharp_edges();
+    add_vertex_normals();
+  }
+
+  std::vector<Sample> samples(std::size_t max_samples) const
+  {
+    std::vector<Sample> all;
+    std::vector<bool> done(m_normal_sum.size(), false);
+    for(std::size_t i = 0; i < m_id.size(); ++i)
+      if(!done[m_id[i]]) {
+        done[m_id[i]] = true;
+        add_corner(m_id[i], i / 3, all);
+      }
+    if(all.size() <= max_samples)
+      return all;
+    std::vector<Sample> kept;
+    for(std::size_t i = 0; i < max_samples; ++i)
+      kept.push_back(all[i * all.size() / max_samples]);
+    return kept;
+  }
+
+private:
+  typedef std::pair<std::size_t, std::size_t> Edge; // position ids
+
+  const Eigen::Vector3d& corner(std::size_t i) const { return m_triangles[i / 3][i % 3]; }
+  const Eigen::Vector3d& position(std::size_t v) const { return corner(m_first[v]); }
+
+  // ids of the distinct positions of the triangles' corners (3 t + k)
+  void number_positions()
+  {
+    const std::size_t n = 3 * m_triangles.size();
+    std::vector<std::size_t> order(n);
+    for(std::size_t i = 0; i < n; ++i)
+      order[i] = i;
+    auto less = [&](std::size_t i, std::size_t j) {
+      return std::lexicographical_compare(corner(i).data(), corner(i).data() + 3, corner(j).data(), corner(j).data() + 3);
+    };
+    std::sort(order.begin(), order.end(), less);
+    m_id.assign(n, 0);
+    for(std::size_t r = 0; r < n; ++r) {
+      if(r == 0 || less(order[r - 1], order[r]))
+        m_first.push_back(order[r]);
+      m_id[order[r]] = m_first.size() - 1;
+      m_first.back() = (std::min)(m_first.back(), order[r]);
+    }
+  }
+
+  // sharp edges, both ways, sorted by their first end
+  void find_sharp_edges()
+  {
+    std::vector<std::pair<Edge, std::size_t> > sides; // edge (smaller id first), triangle
+    for(std::size_t t = 0; t < m_triangles.size(); ++t) {
+      if(m_normals[t].squaredNorm() == 0)
+        continue; // degenerate: the side of nothing
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = m_id[3 * t + k], b = m_id[3 * t + (k + 1) % 3];
+        sides.emplace_back(Edge((std::min)(a, b), (std::max)(a, b)), t);
+      }
+    }
+    std::sort(sides.begin(), sides.end());
+    m_blurred.assign(m_first.size(), false);
+    for(std::size_t i = 0; i < sides.size();) {
+      std::size_t j = i;
+      while(j < sides.size() && sides[j].first == sides[i].first)
+        ++j;
+      const double cosine = j - i != 2 ? -1. : m_normals[sides[i].second].dot(m_normals[sides[i + 1].second]);
+      if(cosine < m_cos_sharp) {
+        m_sharp.push_back(sides[i].first);
+        m_sharp.emplace_back(sides[i].first.second, sides[i].first.first);
+      } else if(cosine < m_cos_smooth) {
+        m_blurred[sides[i].first.first] = m_blurred[sides[i].first.second] = true;
+      }
+      i = j;
+    }
+    std::sort(m_sharp.begin(), m_sharp.end());
+  }
+
+  // at each position, the normals of its triangles weighted by their angle
+  // there (whatever the tessellation), and the sum of those angles
+  void add_vertex_normals()
+  {
+    m_normal_sum.assign(m_first.size(), Eigen::Vector3d::Zero());
+    m_angle_sum.assign(m_first.size(), 0.);
+    for(std::size_t t = 0; t < m_triangles.size(); ++t) {
+      if(m_normals[t].squaredNorm() == 0)
+        continue;
+      for(int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d& p = m_triangles[t][k];
+        const Eigen::Vector3d u = m_triangles[t][(k + 1) % 3] - p, w = m_triangles[t][(k + 2) % 3] - p;
+        const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+        m_normal_sum[m_id[3 * t + k]] += angle * m_normals[t];
+        m_angle_sum[m_id[3 * t + k]] += angle;
+      }
+    }
+  }
+
+  // one sample per sharp edge at v if v is a corner: three sharp edges or
+  // more, or two that turn by more than 20 degrees (a polygon's corner, not a
+  // finely tessellated curve). Its other edges must be smooth (normals within
+  // a third of the sharp angle): on a coarse mesh of an organic shape edges
+  // of every angle meet, and a corner there is the tessellation's, not the
+  // shape's. Its normal must be well defined (the angle-weighted normals of
+  // a thin part's two sides cancel).
+  void add_corner(std::size_t v, std::size_t triangle, std::vector<Sample>& out) const
+  {
+    const Eigen::Vector3d& p = position(v);
+    std::vector<std::pair<std::size_t, std::size_t> > ends; // first triangle corner there, position id
+    for(auto e = std::lower_bound(m_sharp.begin(), m_sharp.end(), Edge(v, 0)); e != m_sharp.end() && e->first == v; ++e)
+      ends.emplace_back(m_first[e->second], e->second);
+    std::sort(ends.begin(), ends.end()); // in the order of the triangles, which moving the input keeps
+    std::vector<Eigen::Vector3d> edges;
+    for(const auto& end : ends)
+      edges.push_back((position(end.second) - p).normalized());
+    const bool corner = edges.size() >= 3 || (edges.size() == 2 && edges[0].dot(edges[1]) > -std::cos(0.35));
+    if(!corner || m_blurred[v] || !(m_normal_sum[v].norm() >= 0.2 * m_angle_sum[v]))
+      return;
+    const Eigen::Vector3d n = corner_axis(edges, m_normal_sum[v]);
+    for(const Eigen::Vector3d& e : edges) {
+      const Eigen::Vector3d d = e - e.dot(n) * n;
+      if(!(d.norm() > 0.1))
+        continue; // an edge along the normal fixes no direction across it
+      Sample s;
+      s.point = p;
+      s.normal = n;
+      s.d_max = d.normalized();
+      s.d_min = n.cross(s.d_max);
+      s.face = triangle;
+      s.corner.sharp_edges = edges.size();
+      s.corner.edge_angle = std::acos((std::max)(-1., (std::min)(1., e.dot(n))));
+      s.corner.cone_angle = m_angle_sum[v];
+      out.push_back(s);
+    }
+  }
+
+  // The corner's normal, from its sharp edges only: the faces' normals
+  // depend on how a curved face is tessellated near the corner (0.1 degree
+  // on pinion.off's teeth), its edges do not. Away from the mean of the
+  // edges' directions where it stands out, or normal to the first two edges
+  // at an angle (a sheet's corner); oriented as the faces.
+  static Eigen::Vector3d corner_axis(const std::vector<Eigen::Vector3d>& edges, const Eigen::Vector3d& faces)
+  {
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    for(const Eigen::Vector3d& e : edges)
+      axis -= e;
+    if(edges.size() < 3 || !(axis.norm() > 0.3)) {
+      for(std::size_t k = 1; k < edges.size(); ++k)
+        if(edges[0].cross(edges[k]).norm() > 0.3) {
+          axis = edges[0].cross(edges[k]);
+          break;
+        }
+    }
+    if(!(axis.norm() > 0.1))
+      return faces.normalized();
+    return (axis.dot(faces) < 0 ? -axis : axis).normalized();
+  }
+
+  const std::vector<std::array<Eigen::Vector3d, 3> >& m_triangles;
+  const std::vector<Eigen::Vector3d>& m_normals;
+  double m_cos_sharp, m_cos_smooth;
+  std::vector<std::size_t> m_id;    // position id of each triangle corner (3 t + k)
+  std::vector<std::size_t> m_first; // the first triangle corner at each position id
+  std::vector<Edge> m_sharp;
+  std::vector<bool> m_blurred; // at an edge neither sharp nor smooth
+  std::vector<Eigen::Vector3d> m_normal_sum;
+  std::vector<double> m_angle_sum;
+};
+
+} // namespace internal
+} // namespace Symmetry_detection
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_DETECTION_INTERNAL_FEATURE_CORNERS_H
