@@ -382,8 +382,8 @@ int main(int argc, char** argv)
     const std::string size = points.empty() ? std::to_string(num_vertices(mesh)) + " vertices, " +
                                                   std::to_string(num_faces(mesh)) + " faces"
                                             : std::to_string(points.size()) + " points";
-    std::printf("%s: %s; %zu samples, %zu votes, %zu clusters, %.0f ms\n", path.c_str(), size.c_str(), stats.samples,
-                stats.transformations, stats.clusters, total_ms);
+    std::printf("%s: %s; %zu samples (%zu at corners), %zu votes, %zu clusters, %.0f ms\n", path.c_str(), size.c_str(),
+                stats.samples, stats.corner_samples, stats.transformations, stats.clusters, total_ms);
     std::printf("noise level %.2e of the diagonal (jet fits on %zu points), tolerance %.2e\n",
                 stats.bbox_diagonal > 0 ? stats.noise_level / stats.bbox_diagonal : 0., stats.number_of_neighbors,
                 stats.bbox_diagonal > 0 ? stats.tolerance / stats.bbox_diagonal : 0.);
@@ -466,7 +466,8 @@ int main(int argc, char** argv)
       << ", \"input_scale\": " << num(stats.scale) << ", \"noise_level\": " << num(stats.noise_level)
       << ", \"tolerance\": " << num(stats.tolerance)
       << ", \"reference_reflection\": " << matrix(stats.reference_reflection) << "},\n";
-    j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"pairs\": " << stats.pairs
+    j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"corner_samples\": " << stats.corner_samples
+      << ", \"pairs\": " << stats.pairs
       << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters
       << ", \"threads\": " << threads << "},\n";
     j << "  \"timings_ms\": {\"sampling\": " << num(stats.timings_ms[0]) << ", \"pairing\": " << num(stats.timings_ms[1])
