@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/internal/random.h>
 #include <CGAL/Symmetry_detection/internal/support_grid.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -19,6 +20,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -77,27 +79,41 @@ typedef CGAL::Orthogonal_k_neighbor_search<Pairing_search_traits> Pairing_search
 
 inline Pairing_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
+// The points of a sample's patch (see pair_samples())
+constexpr std::size_t patch_size = 12;
+
 // Mean distance from the patch points mapped by A to the support, or infinity
-// as soon as the mean cannot be below the threshold any more (early exit).
-// The grid answers points near the surface; the tree the others, unless the
-// grid's bound (farther than its cell) already exceeds the budget.
+// when it exceeds the threshold. The grid answers points near the surface;
+// a point farther than the grid's cell counts as that far (a lower bound)
+// until the whole patch is seen, and only then gets its exact distance from
+// the tree: a wrong alignment fails at its first, farthest points, whose tree
+// queries were half of the test's time on refined_elephant.off. The bound
+// rejects only what the exact sum would, and the sum is taken in patch
+// order, so the result is that of the exact test.
 inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A, const Support_grid& grid,
                           const Pairing_search::Tree& tree, double threshold)
 {
+  CGAL_precondition(patch.size() <= patch_size);
   const double budget = threshold * static_cast<double>(patch.size());
   const double h = grid.cell_size();
+  std::array<double, patch_size> distance; // negative: farther than h
+  std::array<Eigen::Vector3d, patch_size> mapped;
+  double lower = 0;
+  for(std::size_t k = 0; k < patch.size(); ++k) {
+    mapped[k] = A.topLeftCorner<3, 3>() * patch[k] + A.topRightCorner<3, 1>();
+    const double d2 = grid.squared_distance_within_cell_size(mapped[k]);
+    distance[k] = d2 <= h * h ? std::sqrt(d2) : -1.;
+    lower += d2 <= h * h ? distance[k] : h;
+    if(lower > budget)
+      return std::numeric_limits<double>::infinity();
+  }
   double sum = 0;
-  for(const Eigen::Vector3d& q : patch) {
-    const Eigen::Vector3d mapped = A.topLeftCorner<3, 3>() * q + A.topRightCorner<3, 1>();
-    const double d2 = grid.squared_distance_within_cell_size(mapped);
-    if(d2 <= h * h) {
-      sum += std::sqrt(d2);
-    } else {
-      if(sum + h > budget)
-        return std::numeric_limits<double>::infinity();
-      Pairing_search search(tree, to_point(mapped), 1);
-      sum += std::sqrt(search.begin()->second);
+  for(std::size_t k = 0; k < patch.size(); ++k) {
+    if(distance[k] < 0) {
+      Pairing_search search(tree, to_point(mapped[k]), 1);
+      distance[k] = std::sqrt(search.begin()->second);
     }
+    sum += distance[k];
     if(sum > budget)
       return std::numeric_limits<double>::infinity();
   }
@@ -237,7 +253,8 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     std::vector<Eigen::Vector3d> near;
     for(const auto& neighbor : search)
       near.emplace_back(neighbor.first.x(), neighbor.first.y(), neighbor.first.z());
-    for(std::size_t k = near.size(); k >= 1 && patches[i].size() < 12; k -= (std::max<std::size_t>)(1, near.size() / 12))
+    for(std::size_t k = near.size(); k >= 1 && patches[i].size() < internal::patch_size;
+        k -= (std::max<std::size_t>)(1, near.size() / internal::patch_size))
       patches[i].push_back(near[k - 1]);
   }
 
