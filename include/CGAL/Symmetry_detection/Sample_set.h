@@ -35,8 +35,8 @@ struct Sample
   std::size_t face = 0;   ///< index of the face (or point) the sample comes from
   /// What fixes the frame of a sample at a corner of sharp edges, where flat
   /// parts meet (see `sample_surface()`): `d_max` is then one of the edges,
-  /// projected normal to `normal`, the angle-weighted normal of the corner's
-  /// faces, and the curvatures are 0. Corner samples pair with corner
+  /// projected normal to `normal`, which the corner's sharp edges fix
+  /// (oriented as its faces), and the curvatures are 0. Corner samples pair with corner
   /// samples only, and these are their signature.
   struct Corner
   {

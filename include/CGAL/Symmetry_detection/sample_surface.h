@@ -162,8 +162,9 @@ principal directions are unreliable.
   samples of their own, appended after the others (`Sample_set::corners`;
   `Sample::Corner`): a vertex where three or more sharp edges meet, or two
   at an angle of less than 160 degrees, gives one sample per sharp edge
-  there, whose `d_max` is the edge across the angle-weighted normal of the
-  corner's faces. An edge is sharp when its faces' normals differ by more
+  there, whose `d_max` is the edge across the normal that the corner's sharp
+  edges fix (away from their mean direction, or normal to two of them;
+  oriented as the faces). An edge is sharp when its faces' normals differ by more
   than `sharp_angle`, or when it has one face or more than two; edges are
   compared by position, so a triangle soup has the corners of the mesh. A
   vertex with an edge that is neither sharp nor smooth (its normals differ by
