@@ -716,6 +716,46 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// Coarse regular polytopes (4 to 20 faces): the centroids of their faces lie
+// on the sphere the faces touch, so a rotation about the centre moves them
+// along their faces and they alone cannot tell a rotation 0.2 degree off
+// (which the brute force's tolerance accepts). Every global symmetry found
+// maps each vertex onto a vertex, to 1e-5 of the diagonal (it was 2e-3 to
+// 9e-3 when the refinement saw the centroids only), as is and under a
+// random similarity.
+TEST(DetectSymmetries, CoarsePolytopesGetExactSymmetries)
+{
+  sd_test::Random rnd(71);
+  for(const char* file : {"tetrahedron.off", "pyramid.off", "octahedron.off", "icosahedron.off"}) {
+    const Mesh mesh = read_cgal_mesh(file);
+    ASSERT_FALSE(mesh.is_empty());
+    for(int trial = 0; trial < 2; ++trial) {
+      const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                           : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+      const Mesh moved = sd_test::transformed(mesh, F);
+      std::vector<Eigen::Vector3d> vertices;
+      for(auto v : moved.vertices())
+        vertices.emplace_back(moved.point(v).x(), moved.point(v).y(), moved.point(v).z());
+      std::size_t global = 0;
+      for(const SD::Symmetry& s : detect(moved, 1)) {
+        if(s.area_rel < 0.99)
+          continue;
+        ++global;
+        double worst = 0;
+        for(const Eigen::Vector3d& p : vertices) {
+          const Eigen::Vector3d q = (s.matrix * p.homogeneous()).head<3>();
+          double nearest = std::numeric_limits<double>::infinity();
+          for(const Eigen::Vector3d& w : vertices)
+            nearest = (std::min)(nearest, (q - w).norm());
+          worst = (std::max)(worst, nearest);
+        }
+        EXPECT_LT(worst, 1e-5 * diagonal(moved)) << file << ", " << SD::to_string(s.kind) << ", trial " << trial;
+      }
+      EXPECT_GE(global, 1u) << file << ", trial " << trial; // not vacuous
+    }
+  }
+}
+
 // A CAD part with flat faces only (no curvature sample survives the flatness
 // pruning, its 12 corners carry samples), remeshed so that its two halves
 // are tessellated differently, its sharp edges kept: the axes of its inertia

@@ -155,6 +155,24 @@ public:
 
   std::size_t number_of_faces() const { return m_centroids.size(); }
   const Eigen::Vector3d& centroid(std::size_t f) const { return m_centroids[f]; }
+  // appends three points of face f, halfway from its centroid to its
+  // corners (on its smoothed plane, about its smoothed centroid, if denoised)
+  void add_inner_points(std::size_t f, std::vector<Eigen::Vector3d>& out) const
+  {
+    const Mesh::Face_index face(static_cast<Mesh::size_type>(f));
+    Eigen::Vector3d p[3], g = Eigen::Vector3d::Zero();
+    int k = 0;
+    for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(face))) {
+      const auto& q = m_mesh.point(v);
+      p[k] = Eigen::Vector3d(q.x(), q.y(), q.z());
+      g += p[k++] / 3.;
+    }
+    const Eigen::Vector3d& n = m_normals[f];
+    for(const Eigen::Vector3d& q : p) {
+      const Eigen::Vector3d half = 0.5 * (q - g);
+      out.push_back(m_centroids[f] + half - half.dot(n) * n);
+    }
+  }
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
   double area(std::size_t f) const { return m_areas[f]; }
   double total_area() const { return m_total_area; }
@@ -307,6 +325,8 @@ public:
 
   std::size_t number_of_faces() const { return m_points.size(); }
   const Eigen::Vector3d& centroid(std::size_t f) const { return m_points[f]; }
+  // a point has no inside
+  void add_inner_points(std::size_t, std::vector<Eigen::Vector3d>&) const {}
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
   double area(std::size_t f) const { return m_areas[f]; }
   double total_area() const { return m_total_area; }
@@ -421,7 +441,12 @@ std::vector<std::size_t> grow_region(const Surface& surface, const Eigen::Matrix
 }
 
 // Points of the region (face centroids, at most ~2000 of them, evenly
-// strided) to refine T and measure its error on.
+// strided) to refine T and measure its error on; on a region of at most 500
+// faces also the points inside each face that the surface gives
+// (`add_inner_points()`). The centroids of a regular polytope's faces lie on
+// the sphere the faces touch: a rotation about its centre moves them along
+// their faces to first order, so that neither refinement nor the error sees
+// the rotation's error (0.1 to 0.2 degree left on CGAL's octahedron.off).
 template <class Surface>
 std::vector<Eigen::Vector3d> region_points(const Surface& surface, const std::vector<std::size_t>& region)
 {
@@ -429,6 +454,9 @@ std::vector<Eigen::Vector3d> region_points(const Surface& surface, const std::ve
   const std::size_t stride = (std::max<std::size_t>)(1, region.size() / 2000);
   for(std::size_t k = 0; k < region.size(); k += stride)
     points.push_back(surface.centroid(region[k]));
+  if(region.size() <= 500)
+    for(std::size_t f : region)
+      surface.add_inner_points(f, points);
   return points;
 }
 

@@ -45,6 +45,8 @@ public:
   const Surface& fine() const { return m_fine; }
   std::size_t number_of_faces() const { return m_start.size() - 1; }
   const Eigen::Vector3d& centroid(std::size_t c) const { return m_centroids[c]; }
+  // a cell is many elements: its centroids tell enough
+  void add_inner_points(std::size_t, std::vector<Eigen::Vector3d>&) const {}
   const Eigen::Vector3d& normal(std::size_t c) const { return m_normals[c]; }
   double area(std::size_t c) const { return m_areas[c]; }
   double total_area() const { return m_fine.total_area(); }
