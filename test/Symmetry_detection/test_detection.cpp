@@ -142,7 +142,7 @@ TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
   // vertex) and one apart
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(1, 1, 0), e(5, 5, 5);
   const std::vector<std::array<Eigen::Vector3d, 3> > corners = {{a, b, c}, {e, e + b, e + c}, {b, d, c}};
-  const std::vector<std::size_t> component = SD::internal::triangle_components(corners);
+  const std::vector<std::size_t> component = SD::internal::triangle_components(SD::internal::Corner_positions(corners));
   EXPECT_EQ(component, (std::vector<std::size_t>{0, 1, 0}));
   const std::vector<double> density = SD::internal::triangle_densities(component, {0.5, 0.02, 0.5});
   EXPECT_DOUBLE_EQ(density[0], 1.);

@@ -94,7 +94,7 @@ void point_set_coordinates(const PointRange& points, const NamedParameters& np, 
 // parts' continuum of near-symmetries.
 template <class Triangle>
 void add_corner_samples(const std::vector<Triangle>& triangles, const std::vector<std::array<Eigen::Vector3d, 3> >& corners,
-                        const Sampling_parameters& p, Sample_set& result)
+                        const Corner_positions& positions, const Sampling_parameters& p, Sample_set& result)
 {
   double edges = 0;
   std::vector<Eigen::Vector3d> normals;
@@ -104,7 +104,8 @@ void add_corner_samples(const std::vector<Triangle>& triangles, const std::vecto
   }
   if(!(result.noise.level <= 0.1 * edges / static_cast<double>(3 * triangles.size())))
     return;
-  const std::vector<Sample> at_corners = Feature_corners(corners, normals, p.sharp_angle * CGAL_PI / 180.).samples(p.n_samples / 4);
+  const std::vector<Sample> at_corners =
+      Feature_corners(corners, positions, normals, p.sharp_angle * CGAL_PI / 180.).samples(p.n_samples / 4);
   result.samples.insert(result.samples.end(), at_corners.begin(), at_corners.end());
   result.corners = at_corners.size();
 }
@@ -240,7 +241,8 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     throw std::invalid_argument("sample_surface: the mesh has no face");
 
   Sample_set result;
-  const std::vector<double> density = internal::triangle_densities(internal::triangle_components(corners), areas);
+  const internal::Corner_positions positions(corners);
+  const std::vector<double> density = internal::triangle_densities(internal::triangle_components(positions), areas);
   std::vector<double> cumulative(triangles.size());
   double weight = 0;
   for(std::size_t i = 0; i < triangles.size(); ++i) {
@@ -299,7 +301,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     orientation[i] = triangles[drawn[i].face].normal;
   internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, mesh_vertex_noise(mesh, vpm, p, result.scale));
 
-  add_corner_samples(triangles, corners, p, result);
+  add_corner_samples(triangles, corners, positions, p, result);
   return result;
 }
 

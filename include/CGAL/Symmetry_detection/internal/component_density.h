@@ -4,6 +4,8 @@
 #ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_COMPONENT_DENSITY_H
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_COMPONENT_DENSITY_H
 
+#include <CGAL/Symmetry_detection/internal/corner_positions.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -27,9 +29,9 @@ constexpr double maximum_density_boost = 4.;
 // connected when they share a vertex position (so that a triangle soup, an
 // STL file, is as connected as the surface it describes). Returns a
 // component index per triangle, numbered in order of first triangle.
-inline std::vector<std::size_t> triangle_components(const std::vector<std::array<Eigen::Vector3d, 3> >& corners)
+inline std::vector<std::size_t> triangle_components(const Corner_positions& positions)
 {
-  const std::size_t n = corners.size();
+  const std::size_t n = positions.id.size() / 3;
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   auto find = [&](std::size_t x) {
@@ -37,17 +39,9 @@ inline std::vector<std::size_t> triangle_components(const std::vector<std::array
       x = parent[x] = parent[parent[x]];
     return x;
   };
-  // corners sorted by position: equal positions are consecutive
-  struct Corner { std::array<double, 3> position; std::size_t triangle; };
-  std::vector<Corner> sorted;
-  sorted.reserve(3 * n);
-  for(std::size_t t = 0; t < n; ++t)
-    for(const Eigen::Vector3d& p : corners[t])
-      sorted.push_back({{p.x(), p.y(), p.z()}, t});
-  std::sort(sorted.begin(), sorted.end(), [](const Corner& a, const Corner& b) { return a.position < b.position; });
-  for(std::size_t k = 1; k < sorted.size(); ++k)
-    if(sorted[k].position == sorted[k - 1].position)
-      parent[find(sorted[k].triangle)] = find(sorted[k - 1].triangle);
+  for(std::size_t i = 0; i < positions.size(); ++i)
+    for(std::size_t r = positions.start[i] + 1; r < positions.start[i + 1]; ++r)
+      parent[find(positions.corner[r] / 3)] = find(positions.corner[r - 1] / 3);
   std::vector<std::size_t> component(n), number(n, n);
   std::size_t count = 0;
   for(std::size_t t = 0; t < n; ++t) {

@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_FEATURE_CORNERS_H
 
 #include <CGAL/Symmetry_detection/Sample_set.h>
+#include <CGAL/Symmetry_detection/internal/corner_positions.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -36,23 +37,25 @@ namespace internal {
 class Feature_corners
 {
 public:
-  Feature_corners(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles,
+  Feature_corners(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles, const Corner_positions& positions,
                   const std::vector<Eigen::Vector3d>& normals, double sharp_angle)
-    : m_triangles(triangles), m_normals(normals), m_cos_sharp(std::cos(sharp_angle)), m_cos_smooth(std::cos(sharp_angle / 3))
+    : m_triangles(triangles), m_positions(positions), m_normals(normals), m_cos_sharp(std::cos(sharp_angle)),
+      m_cos_smooth(std::cos(sharp_angle / 3))
   {
-    number_positions();
     find_sharp_edges();
-    add_vertex_normals();
   }
 
   std::vector<Sample> samples(std::size_t max_samples) const
   {
     std::vector<Sample> all;
-    std::vector<bool> done(m_normal_sum.size(), false);
-    for(std::size_t i = 0; i < m_id.size(); ++i)
-      if(!done[m_id[i]]) {
-        done[m_id[i]] = true;
-        add_corner(m_id[i], i / 3, all);
+    if(m_sharp.empty())
+      return all;
+    const std::vector<std::size_t>& id = m_positions.id;
+    std::vector<bool> done(m_positions.size(), false);
+    for(std::size_t i = 0; i < id.size(); ++i)
+      if(!done[id[i]]) {
+        done[id[i]] = true;
+        add_corner(id[i], i / 3, all);
       }
     if(all.size() <= max_samples)
       return all;
@@ -66,74 +69,67 @@ private:
   typedef std::pair<std::size_t, std::size_t> Edge; // position ids
 
   const Eigen::Vector3d& corner(std::size_t i) const { return m_triangles[i / 3][i % 3]; }
-  const Eigen::Vector3d& position(std::size_t v) const { return corner(m_first[v]); }
+  const Eigen::Vector3d& position(std::size_t v) const { return corner(m_positions.first(v)); }
 
-  // ids of the distinct positions of the triangles' corners (3 t + k)
-  void number_positions()
-  {
-    const std::size_t n = 3 * m_triangles.size();
-    std::vector<std::size_t> order(n);
-    for(std::size_t i = 0; i < n; ++i)
-      order[i] = i;
-    auto less = [&](std::size_t i, std::size_t j) {
-      return std::lexicographical_compare(corner(i).data(), corner(i).data() + 3, corner(j).data(), corner(j).data() + 3);
-    };
-    std::sort(order.begin(), order.end(), less);
-    m_id.assign(n, 0);
-    for(std::size_t r = 0; r < n; ++r) {
-      if(r == 0 || less(order[r - 1], order[r]))
-        m_first.push_back(order[r]);
-      m_id[order[r]] = m_first.size() - 1;
-      m_first.back() = (std::min)(m_first.back(), order[r]);
-    }
-  }
-
-  // sharp edges, both ways, sorted by their first end
+  // sharp edges, both ways, sorted by their first end; each edge is met
+  // from its first triangle, its others found among the triangles at its
+  // first end (no sort of all the sides)
   void find_sharp_edges()
   {
-    std::vector<std::pair<Edge, std::size_t> > sides; // edge (smaller id first), triangle
+    m_blurred.assign(m_positions.size(), false);
+    std::vector<std::size_t> incident;
     for(std::size_t t = 0; t < m_triangles.size(); ++t) {
       if(m_normals[t].squaredNorm() == 0)
         continue; // degenerate: the side of nothing
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t a = m_id[3 * t + k], b = m_id[3 * t + (k + 1) % 3];
-        sides.emplace_back(Edge((std::min)(a, b), (std::max)(a, b)), t);
+      for(std::size_t k = 0; k < 3; ++k) {
+        const std::size_t a = m_positions.id[3 * t + k], b = m_positions.id[3 * t + (k + 1) % 3];
+        triangles_at(a, b, incident);
+        if(incident.front() != t)
+          continue;
+        const double cosine = incident.size() != 2 ? -1. : m_normals[incident[0]].dot(m_normals[incident[1]]);
+        if(cosine < m_cos_sharp) {
+          m_sharp.emplace_back(a, b);
+          m_sharp.emplace_back(b, a);
+        } else if(cosine < m_cos_smooth) {
+          m_blurred[a] = m_blurred[b] = true;
+        }
       }
-    }
-    std::sort(sides.begin(), sides.end());
-    m_blurred.assign(m_first.size(), false);
-    for(std::size_t i = 0; i < sides.size();) {
-      std::size_t j = i;
-      while(j < sides.size() && sides[j].first == sides[i].first)
-        ++j;
-      const double cosine = j - i != 2 ? -1. : m_normals[sides[i].second].dot(m_normals[sides[i + 1].second]);
-      if(cosine < m_cos_sharp) {
-        m_sharp.push_back(sides[i].first);
-        m_sharp.emplace_back(sides[i].first.second, sides[i].first.first);
-      } else if(cosine < m_cos_smooth) {
-        m_blurred[sides[i].first.first] = m_blurred[sides[i].first.second] = true;
-      }
-      i = j;
     }
     std::sort(m_sharp.begin(), m_sharp.end());
   }
 
-  // at each position, the normals of its triangles weighted by their angle
-  // there (whatever the tessellation), and the sum of those angles
-  void add_vertex_normals()
+  // the non-degenerate triangles with corners at positions a and b, in order
+  void triangles_at(std::size_t a, std::size_t b, std::vector<std::size_t>& out) const
   {
-    m_normal_sum.assign(m_first.size(), Eigen::Vector3d::Zero());
-    m_angle_sum.assign(m_first.size(), 0.);
-    for(std::size_t t = 0; t < m_triangles.size(); ++t) {
+    out.clear();
+    for(std::size_t r = m_positions.start[a]; r < m_positions.start[a + 1]; ++r) {
+      const std::size_t t = m_positions.corner[r] / 3;
       if(m_normals[t].squaredNorm() == 0)
         continue;
-      for(int k = 0; k < 3; ++k) {
-        const Eigen::Vector3d& p = m_triangles[t][k];
-        const Eigen::Vector3d u = m_triangles[t][(k + 1) % 3] - p, w = m_triangles[t][(k + 2) % 3] - p;
-        const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
-        m_normal_sum[m_id[3 * t + k]] += angle * m_normals[t];
-        m_angle_sum[m_id[3 * t + k]] += angle;
-      }
+      for(std::size_t k = 0; k < 3; ++k)
+        if(m_positions.id[3 * t + k] == b) {
+          out.push_back(t);
+          break;
+        }
+    }
+  }
+
+  // at position v, the normals of its triangles weighted by their angle
+  // there (whatever the tessellation), and the sum of those angles; only
+  // asked at corners, so that a smooth mesh pays nothing for them
+  void vertex_normal(std::size_t v, Eigen::Vector3d& normal_sum, double& angle_sum) const
+  {
+    normal_sum.setZero();
+    angle_sum = 0;
+    for(std::size_t r = m_positions.start[v]; r < m_positions.start[v + 1]; ++r) {
+      const std::size_t t = m_positions.corner[r] / 3, k = m_positions.corner[r] % 3;
+      if(m_normals[t].squaredNorm() == 0)
+        continue;
+      const Eigen::Vector3d& p = m_triangles[t][k];
+      const Eigen::Vector3d u = m_triangles[t][(k + 1) % 3] - p, w = m_triangles[t][(k + 2) % 3] - p;
+      const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+      normal_sum += angle * m_normals[t];
+      angle_sum += angle;
     }
   }
 
@@ -149,15 +145,20 @@ private:
     const Eigen::Vector3d& p = position(v);
     std::vector<std::pair<std::size_t, std::size_t> > ends; // first triangle corner there, position id
     for(auto e = std::lower_bound(m_sharp.begin(), m_sharp.end(), Edge(v, 0)); e != m_sharp.end() && e->first == v; ++e)
-      ends.emplace_back(m_first[e->second], e->second);
+      ends.emplace_back(m_positions.first(e->second), e->second);
     std::sort(ends.begin(), ends.end()); // in the order of the triangles, which moving the input keeps
     std::vector<Eigen::Vector3d> edges;
     for(const auto& end : ends)
       edges.push_back((position(end.second) - p).normalized());
     const bool corner = edges.size() >= 3 || (edges.size() == 2 && edges[0].dot(edges[1]) > -std::cos(0.35));
-    if(!corner || m_blurred[v] || !(m_normal_sum[v].norm() >= 0.2 * m_angle_sum[v]))
+    if(!corner || m_blurred[v])
       return;
-    const Eigen::Vector3d n = corner_axis(edges, m_normal_sum[v]);
+    Eigen::Vector3d normal_sum;
+    double angle_sum;
+    vertex_normal(v, normal_sum, angle_sum);
+    if(!(normal_sum.norm() >= 0.2 * angle_sum))
+      return;
+    const Eigen::Vector3d n = corner_axis(edges, normal_sum);
     for(const Eigen::Vector3d& e : edges) {
       const Eigen::Vector3d d = e - e.dot(n) * n;
       if(!(d.norm() > 0.1))
@@ -170,7 +171,7 @@ private:
       s.face = triangle;
       s.corner.sharp_edges = edges.size();
       s.corner.edge_angle = std::acos((std::max)(-1., (std::min)(1., e.dot(n))));
-      s.corner.cone_angle = m_angle_sum[v];
+      s.corner.cone_angle = angle_sum;
       out.push_back(s);
     }
   }
@@ -198,14 +199,11 @@ private:
   }
 
   const std::vector<std::array<Eigen::Vector3d, 3> >& m_triangles;
+  const Corner_positions& m_positions;
   const std::vector<Eigen::Vector3d>& m_normals;
   double m_cos_sharp, m_cos_smooth;
-  std::vector<std::size_t> m_id;    // position id of each triangle corner (3 t + k)
-  std::vector<std::size_t> m_first; // the first triangle corner at each position id
   std::vector<Edge> m_sharp;
   std::vector<bool> m_blurred; // at an edge neither sharp nor smooth
-  std::vector<Eigen::Vector3d> m_normal_sum;
-  std::vector<double> m_angle_sum;
 };
 
 } // namespace internal
