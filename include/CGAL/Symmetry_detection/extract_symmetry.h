@@ -170,7 +170,7 @@ public:
     const Eigen::Vector3d& n = m_normals[f];
     for(const Eigen::Vector3d& q : p) {
       const Eigen::Vector3d half = 0.5 * (q - g);
-      out.push_back(m_centroids[f] + half - half.dot(n) * n);
+      out.push_back(m_denoise_radius > 0 ? Eigen::Vector3d(m_centroids[f] + half - half.dot(n) * n) : Eigen::Vector3d(g + half));
     }
   }
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }

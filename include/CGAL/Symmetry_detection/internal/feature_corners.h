@@ -72,8 +72,9 @@ private:
   const Eigen::Vector3d& position(std::size_t v) const { return corner(m_positions.first(v)); }
 
   // sharp edges, both ways, sorted by their first end; each edge is met
-  // from its first triangle, its others found among the triangles at its
-  // first end (no sort of all the sides)
+  // from its first triangle, its others found among the triangles at the
+  // end that has fewer (no sort of all the sides, and a fan's hub is not
+  // walked once per spoke)
   void find_sharp_edges()
   {
     m_blurred.assign(m_positions.size(), false);
@@ -102,6 +103,8 @@ private:
   void triangles_at(std::size_t a, std::size_t b, std::vector<std::size_t>& out) const
   {
     out.clear();
+    if(m_positions.start[a + 1] - m_positions.start[a] > m_positions.start[b + 1] - m_positions.start[b])
+      std::swap(a, b);
     for(std::size_t r = m_positions.start[a]; r < m_positions.start[a + 1]; ++r) {
       const std::size_t t = m_positions.corner[r] / 3;
       if(m_normals[t].squaredNorm() == 0)
