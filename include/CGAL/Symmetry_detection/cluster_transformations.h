@@ -258,28 +258,53 @@ std::vector<std::size_t> densest_votes(const Logs& logs, const std::vector<std::
 // blade.off's (flat parts).
 constexpr std::size_t ball_cap = 1024;
 
+// A climb not converged after this many steps ends at its densest point
+// once its density has not risen for `stall_steps` steps. Mean shift
+// raises the density at every step; a climb that does not is walking a
+// continuum of near-symmetries (a gear's flanks, an extrusion: the mean is
+// taken in log coordinates, which the metric does not weigh across the
+// axis), jumping 0.7 to 16 sigma a step: on pinion.off 869 of 2239 climbs
+// took 87k of the 110k steps so, to end nowhere after 100. A converging
+// climb may wander at first (stopped from its third step on, copies of a
+// flat part lost one of their 9 symmetries).
+constexpr int stall_onset = 12, stall_steps = 3, maximum_climb_steps = 100;
+
 // Climbs every x[s] to its mode by mean shift (`shift` returns the next
 // point and the density at the current one, and keeps the climb's level of
 // the vote index, see `Vote_index::near()`), a few steps at a time for all
-// climbs. A climb ends when it moves less than 0.001 sigma (converged), or
-// after 100 steps; after each round a climb within 0.1 sigma of a converged
-// one ends there and takes its mode: the seeds of a dense region share the
-// long way up to it, and walk it once. Rounds make the result independent of
-// the order in which climbs run.
+// climbs. A climb ends when it moves less than 0.001 sigma (converged), when
+// it stalls (`stall_onset`) or after 100 steps; after each round a climb
+// within 0.1 sigma of a converged one ends there and takes its mode: the
+// seeds of a dense region share the long way up to it, and walk it once.
+// Rounds make the result independent of the order in which climbs run.
 template <class ConcurrencyTag, class Log, class Shift, class Metric>
 void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift, const Metric& metric, double sigma2)
 {
   const std::size_t n = x.size(), steps_per_round = 4;
   std::vector<std::size_t> leader(n, n), active(n), level(n, 0);
-  std::vector<int> steps(n, 0);
+  std::vector<int> steps(n, 0), flat(n, 0);
   std::vector<char> converged(n, 0);
+  std::vector<Log> densest(x);
+  std::vector<double> highest(n, -1.);
   std::iota(active.begin(), active.end(), std::size_t(0));
   while(!active.empty()) {
     CGAL::for_each<ConcurrencyTag>(active, [&](std::size_t s) {
-      for(std::size_t k = 0; k < steps_per_round && !converged[s] && steps[s] < 100; ++k, ++steps[s]) {
-        const Log next = shift(x[s], density[s], level[s]);
+      for(std::size_t k = 0; k < steps_per_round && !converged[s] && steps[s] < maximum_climb_steps; ++k) {
+        const Log next = shift(x[s], density[s], level[s]); // density[s] is x[s]'s
+        if(density[s] > highest[s]) {
+          highest[s] = density[s];
+          densest[s] = x[s];
+          flat[s] = 0;
+        } else
+          ++flat[s];
         converged[s] = metric.inverse_aware_distance(next, x[s]) < 1e-6 * sigma2;
         x[s] = next;
+        ++steps[s];
+        if(!converged[s] && steps[s] >= stall_onset && flat[s] >= stall_steps) { // stalled
+          x[s] = densest[s];
+          density[s] = highest[s];
+          steps[s] = maximum_climb_steps;
+        }
       }
       return true;
     });
@@ -289,7 +314,7 @@ void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift
         modes.push_back(s);
     const Vote_index at(x, modes, metric.alpha(), metric.gamma());
     for(std::size_t s : active) {
-      if(converged[s] || steps[s] >= 100)
+      if(converged[s] || steps[s] >= maximum_climb_steps)
         continue;
       for(std::size_t t : at.near(x[s], 0.1 * std::sqrt(sigma2)))
         if(metric.inverse_aware_distance(x[s], x[t]) < 0.01 * sigma2) {
@@ -482,7 +507,8 @@ near-symmetries, e.g. the translations of a flat part or a cylinder, which
 the metric does not separate across the rotation's axis), the kernel sum is
 taken over an evenly strided subset of at most 1,024, each vote weighted by
 the stride. A climb stops when the mode moves less than
-\f$ 0.001\sigma \f$ or after 100 steps; climbs run in rounds of 4 steps,
+\f$ 0.001\sigma \f$, at its densest point when after 12 steps its density
+has not risen for 3 (it walks a continuum), or after 100 steps; climbs run in rounds of 4 steps,
 and after each round a climb within \f$ 0.1\sigma \f$ of a converged one
 takes its mode. Direct and mirrored votes are clustered separately.
 Clusters are sorted by votes.
