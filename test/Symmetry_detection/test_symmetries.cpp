@@ -760,6 +760,81 @@ TEST(DetectSymmetries, CoarsePolytopesGetExactSymmetries)
 // pruning, its 12 corners carry samples), remeshed so that its two halves
 // are tessellated differently, its sharp edges kept: the axes of its inertia
 // give its planes and axis.
+// The fraction of the centroids of the faces `region` of m that T maps
+// within `tolerance` of m (brute force, on an AABB tree of m).
+double fraction_of_region_mapped(const Mesh& m, const std::vector<std::size_t>& region, const Eigen::Matrix4d& T,
+                                 double tolerance)
+{
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<sd_test::K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > > Tree;
+  const Tree tree(faces(m).first, faces(m).second, m);
+  std::size_t ok = 0;
+  for(std::size_t f : region) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    int n = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)), m), m)) {
+      c += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z());
+      ++n;
+    }
+    const Eigen::Vector3d q = (T * (c / n).homogeneous()).head<3>();
+    ok += tree.squared_distance(sd_test::K::Point_3(q.x(), q.y(), q.z())) < tolerance * tolerance ? 1 : 0;
+  }
+  return region.empty() ? 0. : double(ok) / region.size();
+}
+
+// A similarity's scale belongs to the shape only where its region resists a
+// change of it: a flat or gently curved region shrunk within itself lies on
+// the surface at any scale near it (and the curvature ratio that gives the
+// votes their scale is noise there). CGAL's patch-13.off, a curved 100 x 50
+// patch, had 13 such similarities of 97-100% of its area, which all hold
+// rescaled. Every similarity reported maps its region onto the surface, and
+// rescaled about the region's image so as to move it by 4 tolerances it does
+// not (brute force), as is and under a random similarity; three copies at
+// scales 1, 1.15 and 1.3 keep theirs.
+TEST(DetectSymmetries, SimilaritiesAreHeldAtTheirScale)
+{
+  std::vector<Eigen::Matrix4d> placements = random_placements(44, 3);
+  for(int k = 0; k < 3; ++k)
+    placements[k].topLeftCorner<3, 3>() *= 1. + 0.15 * k;
+  const Copies_scene copies(41, placements);
+  sd_test::Random rnd(73);
+  const Mesh patch = read_cgal_mesh("patch-13.off");
+  std::size_t held = 0;
+  for(const Mesh* mesh : {&patch, &copies.mesh}) {
+    for(int trial = 0; trial < 2; ++trial) {
+      const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                           : sd_test::similarity(rnd.uniform(0.1, 10.), rnd.rotation(), rnd.in_ball(100.));
+      const Mesh moved = sd_test::transformed(*mesh, F);
+      std::vector<SD::Symmetry> found;
+      SD::Detection_statistics stats;
+      SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+      const double tolerance = 1.5 * stats.tolerance;
+      for(const SD::Symmetry& s : found) {
+        if(s.kind != SD::Symmetry_kind::similarity)
+          continue;
+        EXPECT_GE(fraction_of_region_mapped(moved, s.region_faces, s.matrix, tolerance), 0.9) << "trial " << trial;
+        std::vector<Eigen::Vector3d> image;
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        for(std::size_t f : s.region_faces) {
+          const auto& p = moved.point(target(halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)), moved), moved));
+          image.push_back((s.matrix * Eigen::Vector3d(p.x(), p.y(), p.z()).homogeneous()).head<3>());
+          g += image.back() / s.region_faces.size();
+        }
+        double r2 = 0;
+        for(const Eigen::Vector3d& q : image)
+          r2 += (q - g).squaredNorm() / image.size();
+        // x -> k (x - g) + g after s, which moves the image by 4 tolerances (RMS)
+        for(double k : {1 - 4 * tolerance / std::sqrt(r2), 1 + 4 * tolerance / std::sqrt(r2)}) {
+          const Eigen::Matrix4d rescaled = sd_test::similarity(k, Eigen::Matrix3d::Identity(), (1 - k) / k * g) * s.matrix;
+          EXPECT_LT(fraction_of_region_mapped(moved, s.region_faces, rescaled, tolerance), 0.5)
+              << "trial " << trial << ": a similarity of scale " << s.scale << " holds at " << k << " times it";
+        }
+        held += mesh == &copies.mesh ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GE(held, 4u); // the copies' similarities, in both trials
+}
+
 TEST(DetectSymmetries, RemeshedFlatFacedBracketGetsItsPlanesAndAxis)
 {
   Mesh mesh = sd_test::bracket(3., 0.5, 2.);

@@ -131,6 +131,8 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
       return false;
     for(int round = 0; round < 2 && region.size() >= 4; ++round) {
       T = refine(surface, T, subset(region_points(surface, region), 500), !rigid_only, refinement_steps);
+      if(context.near_identity(T))
+        return false;
       region = grow_region(surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
     // corrections of slides the votes and the refinement leave in (gears)

@@ -581,6 +581,28 @@ bool weak_motion(const Surface& surface, const Eigen::Matrix4d& T, const std::ve
   return true;
 }
 
+// Whether the alignment of T on `points` resists a change of scale: its
+// least resistance to a unit change of log-scale, the other motions free
+// (1 / (H^-1)_ss, in the length units of H), is at least `ratio` of H's mean
+// eigenvalue. A flat region shrunk within its plane, or a cone about its
+// apex, lies on the surface at any scale near T's (and on flat and gently
+// curved parts the curvature ratio that gives the votes their scale is
+// noise): measured, 1e-9 to 0.03 of the mean on such similarities of CGAL's
+// blade.off, patch-13.off and pyramid.off, at least 3 on scaled copies of a
+// curved part.
+template <class Surface>
+bool fixes_scale(const Surface& surface, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& points,
+                 double ratio)
+{
+  if(points.size() < 8)
+    return true;
+  const Alignment_system a = linearise(surface, T, points, 0.);
+  const double mean = a.H.trace() / 7.;
+  const Eigen::Matrix<double, 7, 7> H = a.H + 1e-9 * mean * Eigen::Matrix<double, 7, 7>::Identity();
+  const Eigen::Matrix<double, 7, 1> x = H.ldlt().solve(Eigen::Matrix<double, 7, 1>::Unit(6));
+  return !(1. < ratio * mean * x[6]); // 1 / x[6] < ratio * mean, x[6] > 0
+}
+
 // The sides of an extrusion or a gear do not hold a slide along the axis of
 // a rotation (in the plane of a reflection), which refinement may then keep:
 // a screw (glide reflection) T becomes the rotation (reflection) without it

@@ -47,6 +47,7 @@ struct Extraction_context
   Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity(); // the reference reflection of the logs
   std::vector<Eigen::Vector3d> probes; // points to compare transformations on
   Eigen::Vector3d probe_mean = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero(); // the support's bounding box
 
   Extraction_context(const Surface& s, const std::vector<Eigen::Vector3d>& support, double tol, double length,
                      double min_area, const Eigen::Matrix4d& reflection)
@@ -58,6 +59,10 @@ struct Extraction_context
       hi = hi.cwiseMax(p);
     }
     diagonal = support.empty() ? 0. : (hi - lo).norm();
+    if(!support.empty()) {
+      lower = lo;
+      upper = hi;
+    }
     // about 200 points, evenly strided over the support
     for(std::size_t k = 0; k < support.size(); k += (std::max<std::size_t>)(1, support.size() / 200))
       probes.push_back(support[k]);
@@ -76,11 +81,28 @@ struct Extraction_context
            moves_less_than(a - b_inverse, probes, probe_mean, 2. * tolerance);
   }
 
+  // Whether T moves no point of the support's bounding box by 0.05 scale:
+  // |T p - p| is convex in p, so no more inside it (nor much more just
+  // outside, where a face may reach), and measure() would reject T whatever
+  // its region. Refinement may pull a weak mode to the identity, which maps
+  // the whole surface: it is rejected before that region is grown.
+  bool near_identity(const Eigen::Matrix4d& T) const
+  {
+    for(int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d p((corner & 1) ? upper.x() : lower.x(), (corner & 2) ? upper.y() : lower.y(),
+                              (corner & 4) ? upper.z() : lower.z());
+      if(((T * p.homogeneous()).head<3>() - p).norm() >= 0.05 * scale)
+        return false;
+    }
+    return true;
+  }
+
   // Fills `s` from T and its region, and whether it is a symmetry: it moves
   // its region (refinement may pull a weak mode to the identity, which holds
   // everywhere), the smaller of the region and its image covers
   // `minimum_area` (a similarity that shrinks a region onto a spot fits it
-  // trivially), and its errors are not those of an accidental fit.
+  // trivially), its errors are not those of an accidental fit, and, for a
+  // similarity, its region fixes the scale (`fixes_scale()`).
   bool measure(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, Symmetry& s) const
   {
     const std::vector<Eigen::Vector3d> points = region_points(surface, region);
@@ -112,6 +134,8 @@ struct Extraction_context
       return false;
     s.rms_error_rel = diagonal > 0 ? s.rms_error / diagonal : 0.;
     classify(s, scale);
+    if(s.kind == Symmetry_kind::similarity && !fixes_scale(surface, T, points, 0.1))
+      return false;
     const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
     s.log = Sim3_log_map<>().log(improper ? Eigen::Matrix4d(mirror * T) : T);
     return true;
