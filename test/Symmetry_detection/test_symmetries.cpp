@@ -138,15 +138,21 @@ TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
   }
 }
 
+// three copies of a shape at scales 1, 1.15 and 1.3, randomly turned and placed
+Copies_scene scaled_copies()
+{
+  std::vector<Eigen::Matrix4d> placements = random_placements(44, 3);
+  for(int k = 0; k < 3; ++k)
+    placements[k].topLeftCorner<3, 3>() *= 1. + 0.15 * k;
+  return Copies_scene(41, placements);
+}
+
 TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
 {
   // three copies at scales 1, 1.15 and 1.3, randomly turned and placed: the
   // three similarities between them are the most voted, with the right scale
   // (or its inverse) within 2%.
-  std::vector<Eigen::Matrix4d> placements = random_placements(44, 3);
-  for(int k = 0; k < 3; ++k)
-    placements[k].topLeftCorner<3, 3>() *= 1. + 0.15 * k;
-  const Copies_scene scene(41, placements);
+  const Copies_scene scene = scaled_copies();
   sd_test::Random rnd(45);
   for(int trial = 0; trial < 6; ++trial) {
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
@@ -760,13 +766,13 @@ TEST(DetectSymmetries, CoarsePolytopesGetExactSymmetries)
 // pruning, its 12 corners carry samples), remeshed so that its two halves
 // are tessellated differently, its sharp edges kept: the axes of its inertia
 // give its planes and axis.
+typedef CGAL::AABB_tree<CGAL::AABB_traits<sd_test::K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > > Face_tree;
+
 // The fraction of the centroids of the faces `region` of m that T maps
-// within `tolerance` of m (brute force, on an AABB tree of m).
-double fraction_of_region_mapped(const Mesh& m, const std::vector<std::size_t>& region, const Eigen::Matrix4d& T,
-                                 double tolerance)
+// within `tolerance` of m (brute force, on the AABB tree of m's faces).
+double fraction_of_region_mapped(const Mesh& m, const Face_tree& tree, const std::vector<std::size_t>& region,
+                                 const Eigen::Matrix4d& T, double tolerance)
 {
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<sd_test::K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > > Tree;
-  const Tree tree(faces(m).first, faces(m).second, m);
   std::size_t ok = 0;
   for(std::size_t f : region) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -792,10 +798,7 @@ double fraction_of_region_mapped(const Mesh& m, const std::vector<std::size_t>& 
 // scales 1, 1.15 and 1.3 keep theirs.
 TEST(DetectSymmetries, SimilaritiesAreHeldAtTheirScale)
 {
-  std::vector<Eigen::Matrix4d> placements = random_placements(44, 3);
-  for(int k = 0; k < 3; ++k)
-    placements[k].topLeftCorner<3, 3>() *= 1. + 0.15 * k;
-  const Copies_scene copies(41, placements);
+  const Copies_scene copies = scaled_copies();
   sd_test::Random rnd(73);
   const Mesh patch = read_cgal_mesh("patch-13.off");
   std::size_t held = 0;
@@ -808,10 +811,11 @@ TEST(DetectSymmetries, SimilaritiesAreHeldAtTheirScale)
       SD::Detection_statistics stats;
       SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
       const double tolerance = 1.5 * stats.tolerance;
+      const Face_tree tree(faces(moved).first, faces(moved).second, moved);
       for(const SD::Symmetry& s : found) {
         if(s.kind != SD::Symmetry_kind::similarity)
           continue;
-        EXPECT_GE(fraction_of_region_mapped(moved, s.region_faces, s.matrix, tolerance), 0.9) << "trial " << trial;
+        EXPECT_GE(fraction_of_region_mapped(moved, tree, s.region_faces, s.matrix, tolerance), 0.9) << "trial " << trial;
         std::vector<Eigen::Vector3d> image;
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
         for(std::size_t f : s.region_faces) {
@@ -825,7 +829,7 @@ TEST(DetectSymmetries, SimilaritiesAreHeldAtTheirScale)
         // x -> k (x - g) + g after s, which moves the image by 4 tolerances (RMS)
         for(double k : {1 - 4 * tolerance / std::sqrt(r2), 1 + 4 * tolerance / std::sqrt(r2)}) {
           const Eigen::Matrix4d rescaled = sd_test::similarity(k, Eigen::Matrix3d::Identity(), (1 - k) / k * g) * s.matrix;
-          EXPECT_LT(fraction_of_region_mapped(moved, s.region_faces, rescaled, tolerance), 0.5)
+          EXPECT_LT(fraction_of_region_mapped(moved, tree, s.region_faces, rescaled, tolerance), 0.5)
               << "trial " << trial << ": a similarity of scale " << s.scale << " holds at " << k << " times it";
         }
         held += mesh == &copies.mesh ? 1 : 0;
