@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -186,7 +185,8 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
                                        double cell, std::size_t count)
 {
   typedef std::array<long long, 4> Key;
-  std::map<Key, std::vector<std::size_t> > cells;
+  std::vector<std::pair<Key, std::size_t> > binned; // sorted: each cell's votes contiguous, in vote order
+  binned.reserve(ids.size());
   const double a = std::sqrt(metric.alpha()), b = std::sqrt(metric.beta()), g = std::sqrt(metric.gamma());
   auto bin = [cell](double x) { return static_cast<long long>(std::floor(x / cell)); };
   for(std::size_t id : ids) {
@@ -200,20 +200,26 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
       const double along = omega.dot(u) / n;
       key = {bin(a * n), bin(b * std::abs(along)), bin(b * (u - along * omega / n).norm()), bin(g * s)};
     }
-    cells[key].push_back(id);
+    binned.emplace_back(key, id);
   }
-  std::vector<const std::vector<std::size_t>*> ranked;
-  for(const auto& c : cells)
-    ranked.push_back(&c.second);
-  std::stable_sort(ranked.begin(), ranked.end(), [](const std::vector<std::size_t>* x, const std::vector<std::size_t>* y) {
-    return x->size() != y->size() ? x->size() > y->size() : x->front() < y->front();
+  std::sort(binned.begin(), binned.end());
+  std::vector<std::pair<std::size_t, std::size_t> > cells; // [begin, end) in binned
+  for(std::size_t k = 0; k < binned.size(); ++k)
+    if(k == 0 || binned[k].first != binned[k - 1].first)
+      cells.emplace_back(k, k + 1);
+    else
+      cells.back().second = k + 1;
+  // most populated first; ties by first vote (ids are distinct)
+  std::sort(cells.begin(), cells.end(), [&](const std::pair<std::size_t, std::size_t>& x, const std::pair<std::size_t, std::size_t>& y) {
+    const std::size_t nx = x.second - x.first, ny = y.second - y.first;
+    return nx != ny ? nx > ny : binned[x.first].second < binned[y.first].second;
   });
   std::vector<std::size_t> seeds;
-  for(std::size_t k = 0; k < ranked.size() && seeds.size() < count; ++k) {
-    const std::vector<std::size_t>& votes = *ranked[k];
-    const std::size_t take = (std::min<std::size_t>)(8, (std::max<std::size_t>)(1, votes.size() / 8));
+  for(std::size_t k = 0; k < cells.size() && seeds.size() < count; ++k) {
+    const std::size_t size = cells[k].second - cells[k].first;
+    const std::size_t take = (std::min<std::size_t>)(8, (std::max<std::size_t>)(1, size / 8));
     for(std::size_t j = 0; j < take && seeds.size() < count; ++j)
-      seeds.push_back(votes[j * votes.size() / take]);
+      seeds.push_back(binned[cells[k].first + j * size / take].second);
   }
   std::sort(seeds.begin(), seeds.end());
   return seeds;
@@ -414,16 +420,19 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
     std::vector<double> densities(seeds.size(), 0.);
     internal::climb<ConcurrencyTag>(modes, densities, shift, metric, sigma2);
 
-    // merge modes closer than sigma, densest first (deterministic order)
+    // merge modes closer than sigma, densest first (deterministic order);
+    // the kept modes near a mode are among those the index holds near it
     std::vector<std::size_t> by_density(seeds.size());
     std::iota(by_density.begin(), by_density.end(), std::size_t(0));
     std::stable_sort(by_density.begin(), by_density.end(),
                      [&](std::size_t a, std::size_t b) { return densities[a] > densities[b]; });
+    const internal::Vote_index mode_index(modes, by_density, metric.alpha(), metric.gamma());
+    std::vector<char> kept(seeds.size(), 0);
     std::vector<Cluster> found;
     for(std::size_t s : by_density) {
       bool merged = false;
-      for(const Cluster& c : found)
-        if(metric.inverse_aware_distance(c.center, modes[s]) < sigma2) {
+      for(std::size_t t : mode_index.near(modes[s], sigma))
+        if(kept[t] && metric.inverse_aware_distance(modes[t], modes[s]) < sigma2) {
           merged = true;
           break;
         }
@@ -433,6 +442,7 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
       // the plane normal to its least principal axis.
       const bool trivial = !mirrored && metric.norm(modes[s]) < reach2;
       if(!merged && !trivial && densities[s] > 0) {
+        kept[s] = 1;
         Cluster c;
         c.center = modes[s];
         c.mirrored = mirrored;
@@ -449,19 +459,22 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
       center_ids[c] = c;
     }
     const internal::Vote_index center_index(centers, center_ids, metric.alpha(), metric.gamma());
-    for(std::size_t id : ids) {
+    std::vector<std::size_t> nearest(ids.size(), found.size()), slots(ids.size());
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
       double best = reach2;
-      std::size_t best_cluster = found.size();
-      for(std::size_t c : center_index.near(logs[id], 3. * sigma)) {
-        const double d = metric.inverse_aware_distance(found[c].center, logs[id]);
+      for(std::size_t c : center_index.near(logs[ids[k]], 3. * sigma)) {
+        const double d = metric.inverse_aware_distance(found[c].center, logs[ids[k]]);
         if(d < best) {
           best = d;
-          best_cluster = c;
+          nearest[k] = c;
         }
       }
-      if(best_cluster < found.size())
-        found[best_cluster].members.push_back(id);
-    }
+      return true;
+    });
+    for(std::size_t k = 0; k < ids.size(); ++k) // in vote order
+      if(nearest[k] < found.size())
+        found[nearest[k]].members.push_back(ids[k]);
     for(Cluster& c : found)
       if(!c.members.empty())
         clusters.push_back(std::move(c));
