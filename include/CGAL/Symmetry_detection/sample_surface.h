@@ -45,7 +45,7 @@ struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval
 // most 256 of them, evenly strided in the mesh's order (which moving the
 // mesh keeps), among all distinct vertex positions (a triangle soup repeats
 // them).
-template <class PolygonMesh, class VertexPointMap>
+template <class ConcurrencyTag, class PolygonMesh, class VertexPointMap>
 double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm, const Sampling_parameters& p, double scale)
 {
   std::vector<Eigen::Vector3d> queries, positions;
@@ -61,7 +61,7 @@ double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm, con
   };
   std::sort(positions.begin(), positions.end(), less);
   positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
-  return vertex_noise(queries, positions, p, scale);
+  return vertex_noise<ConcurrencyTag>(queries, positions, p, scale);
 }
 
 // The positions and unit normals of a point range (point_map, normal_map).
@@ -216,6 +216,9 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   std::vector<Triangle> triangles;
   std::vector<std::array<Eigen::Vector3d, 3> > corners; // of the triangles, for their components
   std::vector<double> areas;
+  triangles.reserve(static_cast<std::size_t>(num_faces(mesh)));
+  corners.reserve(triangles.capacity());
+  areas.reserve(triangles.capacity());
   for(auto f : faces(mesh)) {
     Eigen::Vector3d p[3];
     int n = 0;
@@ -299,7 +302,8 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   std::vector<Eigen::Vector3d> orientation(n_samples);
   for(std::size_t i = 0; i < n_samples; ++i)
     orientation[i] = triangles[drawn[i].face].normal;
-  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, mesh_vertex_noise(mesh, vpm, p, result.scale));
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result,
+                                       internal::mesh_vertex_noise<ConcurrencyTag>(mesh, vpm, p, result.scale));
 
   add_corner_samples(triangles, corners, positions, p, result);
   return result;

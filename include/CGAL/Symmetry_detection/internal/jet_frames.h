@@ -170,9 +170,11 @@ inline double noise_of_fits(double residual_n, double residual_2n)
 // of noise: one that grows by half over a doubling is the shape departing
 // from a quadric (a tooth, a crease), which a larger fit would blur.
 // Both are functions of the surface, not of its placement or scale.
-inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
-                                       const Jet_tree& tree, std::size_t support_size, const Sampling_parameters& p,
-                                       double scale, double vertex_level = 0.)
+// The fits are independent: parallel when `ConcurrencyTag` asks.
+template <class ConcurrencyTag>
+Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
+                                const Jet_tree& tree, std::size_t support_size, const Sampling_parameters& p,
+                                double scale, double vertex_level = 0.)
 {
   std::vector<std::size_t> subset;
   for(std::size_t i = 0; i < drawn.size(); i += (std::max<std::size_t>)(1, drawn.size() / 256))
@@ -188,8 +190,15 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
   auto measure = [&](std::size_t n) {
     Level level{n, std::vector<double>(subset.size(), std::nan("")), 0., 0., 0., false};
     std::vector<double> relative, residual, error;
+    std::vector<Jet_fit> fits(subset.size());
+    std::vector<std::size_t> slots(subset.size());
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      fits[k] = fit_jet(drawn[subset[k]], orientation[subset[k]], tree, n, p);
+      return true;
+    });
     for(std::size_t k = 0; k < subset.size(); ++k) {
-      const Jet_fit fit = fit_jet(drawn[subset[k]], orientation[subset[k]], tree, n, p);
+      const Jet_fit& fit = fits[k];
       if(!fit.ok)
         continue;
       residual.push_back(level.residuals[k] = fit.residual);
@@ -256,8 +265,9 @@ inline Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const s
 // of CGAL's data set 20% to 126%; none of its 138 meshes gets a noise level
 // it did not have). `positions` are those of all vertices, once each (a
 // triangle soup repeats them). 0 where no fit holds.
-inline double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>& positions,
-                           const Sampling_parameters& p, double scale)
+template <class ConcurrencyTag>
+double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const std::vector<Eigen::Vector3d>& positions,
+                    const Sampling_parameters& p, double scale)
 {
   const std::size_t n = p.n_neighbors;
   if(positions.size() <= 2 * n)
@@ -268,17 +278,21 @@ inline double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const st
     points.push_back(to_jet_point(q));
   Jet_tree tree(points.begin(), points.end());
   tree.build();
-  std::vector<double> noise;
-  for(const Eigen::Vector3d& q : queries) {
+  std::vector<double> noise(queries.size(), -1.); // -1: no fit
+  std::vector<std::size_t> slots(queries.size());
+  std::iota(slots.begin(), slots.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
     Sample s;
-    s.point = q;
+    s.point = queries[k];
     // the orientation only signs the normal, which the residual does not see
     const Jet_fit small = fit_jet(s, Eigen::Vector3d::UnitZ(), tree, n, p);
     const Jet_fit large = fit_jet(s, Eigen::Vector3d::UnitZ(), tree, 2 * n, p);
     const bool local = large.radius2 <= std::pow(0.2 * scale, 2);
     if(small.ok && large.ok)
-      noise.push_back(local ? noise_of_fits(small.residual, large.residual) : 0.);
-  }
+      noise[k] = local ? noise_of_fits(small.residual, large.residual) : 0.;
+    return true;
+  });
+  noise.erase(std::remove(noise.begin(), noise.end(), -1.), noise.end());
   return median_of(noise);
 }
 
@@ -291,7 +305,7 @@ void fit_frames(std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& 
                 const Sampling_parameters& p, Sample_set& result, double vertex_level = 0.)
 {
   enum Status { KEPT, UMBILIC, FLAT, DEGENERATE };
-  result.noise = measure_noise(drawn, orientation, tree, result.support.size(), p, result.scale, vertex_level);
+  result.noise = measure_noise<ConcurrencyTag>(drawn, orientation, tree, result.support.size(), p, result.scale, vertex_level);
   std::vector<int> status(drawn.size(), DEGENERATE);
   std::vector<std::size_t> indices(drawn.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
