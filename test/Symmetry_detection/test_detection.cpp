@@ -11,6 +11,7 @@
 #include "scenes.h"
 #include "test_util.h"
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -414,13 +415,14 @@ TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
   }
 }
 
-TEST(PairSamples, SupportGridGivesTheNearestPointWithinItsCell)
+TEST(PairSamples, PointGridGivesTheNearestPointWithinItsCell)
 {
   // Against brute force, on points of a unit sphere (a surface, as the
   // support is) and on a degenerate set (all points on one segment): where
   // the nearest point is within the cell size, the grid returns its squared
-  // distance exactly (the k-d tree's); elsewhere, a value above it. Queries
-  // near the surface, off it, far outside the grid, and exactly on points.
+  // distance exactly (the k-d tree's) and a point at that distance;
+  // elsewhere, a value above it and no point. Queries near the surface, off
+  // it, far outside the grid, and exactly on points.
   sd_test::Random rnd(35);
   std::vector<Eigen::Vector3d> sphere, segment;
   for(int k = 0; k < 3000; ++k) {
@@ -429,7 +431,7 @@ TEST(PairSamples, SupportGridGivesTheNearestPointWithinItsCell)
   }
   for(const auto* points : {&sphere, &segment})
     for(double h : {0.01, 0.05, 0.3, 10.}) {
-      const SD::internal::Support_grid grid(*points, h);
+      const SD::internal::Point_grid grid(*points, h);
       ASSERT_GE(grid.cell_size(), h);
       std::size_t within = 0;
       for(int k = 0; k < 2000; ++k) {
@@ -443,17 +445,27 @@ TEST(PairSamples, SupportGridGivesTheNearestPointWithinItsCell)
           brute = std::min(brute, dx * dx + dy * dy + dz * dz);
         }
         const double d2 = grid.squared_distance_within_cell_size(q);
+        std::size_t index;
+        ASSERT_EQ(grid.nearest_within_cell_size(q, index), d2);
         const double h2 = grid.cell_size() * grid.cell_size();
+        if(grid.empty_within_cell_size(q)) {
+          ASSERT_GT(brute, h2) << "h " << h << " query " << q.transpose();
+        }
         if(brute <= h2) {
           ASSERT_EQ(d2, brute) << "h " << h << " query " << q.transpose();
+          ASSERT_LT(index, points->size());
+          const Eigen::Vector3d& p = (*points)[index];
+          const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
+          ASSERT_EQ(dx * dx + dy * dy + dz * dz, brute);
           ++within;
         } else {
           ASSERT_GT(d2, h2) << "h " << h << " query " << q.transpose();
+          ASSERT_EQ(index, SD::internal::Point_grid::none);
         }
       }
       EXPECT_GE(within, 500u) << "h " << h; // the queries on the points at least
     }
-  EXPECT_GT(SD::internal::Support_grid(std::vector<Eigen::Vector3d>(), 0.1).squared_distance_within_cell_size(
+  EXPECT_GT(SD::internal::Point_grid(std::vector<Eigen::Vector3d>(), 0.1).squared_distance_within_cell_size(
                 Eigen::Vector3d::Zero()),
             1e300);
 }
@@ -690,6 +702,54 @@ TEST(SurfaceIndex, DenoisedSurfaceMapsOntoItselfWithinAFractionOfTheNoise)
   EXPECT_GT((sheet.closest(beside).first - beside).norm(), 0.25);
   const Eigen::Vector3d above(0.5, 0.5, 0.1);
   EXPECT_NEAR((sheet.closest(above).first - above).norm(), 0.1, 2. * sigma);
+}
+
+TEST(SurfaceIndex, QueriesAgreeWithBruteForceOnFacesOfManySizes)
+{
+  // pinion.off: faces from 1/20 to 20 times the median area. Against brute
+  // force over all faces: near_face() names a face of nearest centroid,
+  // closest() is at the distance to the nearest triangle, and beyond(p, b)
+  // holds only where near_face(p) exceeds b, yet for most far points.
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(data_file("meshes/pinion.off"), m));
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  const SD::internal::Surface_index surface(m, get(CGAL::vertex_point, m), 0., false, CGAL::Parallel_if_available_tag());
+  typedef sd_test::K K;
+  std::vector<K::Triangle_3> triangles;
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    triangles.emplace_back(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+  }
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  const Eigen::Vector3d center(0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax()));
+  sd_test::Random rnd(41);
+  std::size_t far = 0, far_beyond = 0;
+  for(int k = 0; k < 1500; ++k) {
+    const std::size_t f = static_cast<std::size_t>(rnd.uniform(0, double(surface.number_of_faces()) - 1));
+    const Eigen::Vector3d q = k % 3 == 0   ? Eigen::Vector3d(surface.centroid(f) + 0.003 * diagonal * rnd.unit_vector())
+                              : k % 3 == 1 ? Eigen::Vector3d(center + 0.6 * diagonal * rnd.in_ball(1.))
+                                           : Eigen::Vector3d(center + 2. * diagonal * rnd.unit_vector());
+    double nearest_centroid = std::numeric_limits<double>::infinity(), nearest_triangle = nearest_centroid;
+    for(std::size_t g = 0; g < surface.number_of_faces(); ++g) {
+      nearest_centroid = std::min(nearest_centroid, (q - surface.centroid(g)).squaredNorm());
+      nearest_triangle = std::min(nearest_triangle, CGAL::squared_distance(K::Point_3(q.x(), q.y(), q.z()), triangles[g]));
+    }
+    const auto hit = surface.near_face(q);
+    ASSERT_NEAR((q - surface.centroid(hit.second)).squaredNorm(), nearest_centroid, 1e-12 * diagonal * diagonal);
+    ASSERT_NEAR((surface.closest(q).first - q).norm(), std::sqrt(nearest_triangle), 1e-9 * diagonal);
+    for(double bound : {0.001 * diagonal, 0.01 * diagonal, 0.05 * diagonal}) {
+      if(surface.beyond(q, bound)) {
+        ASSERT_GT(hit.first, bound) << "query " << q.transpose();
+      }
+    }
+    if(k % 3 == 2) {
+      ++far;
+      far_beyond += surface.beyond(q, 0.01 * diagonal) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(far_beyond, far / 2);
 }
 
 TEST(SurfaceCells, CoverTheSurfaceOnceAndResolveRegionsLikeTheFineGrowth)

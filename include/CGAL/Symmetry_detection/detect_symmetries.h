@@ -453,7 +453,7 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
   return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(mesh, np); },
                                                      [&](const Sample_set& samples) {
                                                        return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level),
-                                                                                     internal::noise_sets_tolerance(samples));
+                                                                                     internal::noise_sets_tolerance(samples), ConcurrencyTag());
                                                      },
                                                      out, np, statistics);
 }

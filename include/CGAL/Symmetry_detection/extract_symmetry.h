@@ -5,6 +5,8 @@
 #define CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
 
 #include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/point_grid.h>
+#include <CGAL/Symmetry_detection/internal/run_both.h>
 #include <CGAL/Symmetry_detection/internal/surface_boundary.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -27,7 +29,9 @@
 #include <boost/tuple/tuple.hpp>
 
 #include <algorithm>
+#include <array>
 #include <deque>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -100,57 +104,41 @@ public:
   // planes (closest(), near_face()): under noise that sets the tolerance, a
   // true symmetry then maps within a fraction of the noise, an accidental
   // one keeps its systematic error, and refinement is not pulled by the noise.
-  template <class PolygonMesh, class VertexPointMap>
-  Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0, bool denoise = false)
+  // The AABB tree is built concurrently with the rest (`ConcurrencyTag`).
+  template <class PolygonMesh, class VertexPointMap, class ConcurrencyTag = CGAL::Sequential_tag>
+  Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0, bool denoise = false,
+                ConcurrencyTag = ConcurrencyTag())
   {
-    // the copy of each input vertex, in a dynamic property (an array for
-    // CGAL's meshes: a std::map cost 1.2 s on a million vertices)
-    auto map = get(CGAL::dynamic_vertex_property_t<Mesh::Vertex_index>(), input);
-    m_mesh.reserve(static_cast<Mesh::size_type>(num_vertices(input)), static_cast<Mesh::size_type>(num_edges(input)),
-                   static_cast<Mesh::size_type>(num_faces(input)));
-    for(auto v : vertices(input)) {
-      const auto& p = get(vpm, v);
-      put(map, v, m_mesh.add_vertex(
-          Kernel::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()))));
-    }
-    for(auto f : faces(input)) {
-      std::vector<Mesh::Vertex_index> face;
-      for(auto v : vertices_around_face(halfedge(f, input), input))
-        face.push_back(get(map, v));
-      if(m_mesh.add_face(face) == Mesh::null_face()) // non-manifold there: keep the triangle, unconnected
-        m_mesh.add_face(m_mesh.add_vertex(m_mesh.point(face[0])), m_mesh.add_vertex(m_mesh.point(face[1])),
-                        m_mesh.add_vertex(m_mesh.point(face[2])));
-    }
-    for(auto f : m_mesh.faces()) {
-      Eigen::Vector3d p[3];
-      int k = 0;
-      for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(f))) {
-        const auto& q = m_mesh.point(v);
-        p[k++] = Eigen::Vector3d(q.x(), q.y(), q.z());
-      }
-      const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
-      m_centroids.push_back((p[0] + p[1] + p[2]) / 3.);
-      m_areas.push_back(0.5 * cross.norm());
-      m_normals.push_back(cross.norm() > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero());
-      m_total_area += m_areas.back();
-    }
-    m_boundary = Surface_boundary(m_mesh);
-    m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
-    m_tree.build();
-    accelerate_closest_queries(); // on the faces' own centroids: a hint must lie on its face
-    if(smoothing_radius > 0) {
-      Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
-      m_normals = std::move(smoothed.normals);
-      if(denoise) {
-        m_centroids = std::move(smoothed.centroids);
-        m_denoise_radius = smoothing_radius;
-      }
-    }
-    std::vector<Centroid_entry> entries;
-    for(std::size_t f = 0; f < m_centroids.size(); ++f)
-      entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
-    m_centroid_tree.insert(entries.begin(), entries.end());
-    m_centroid_tree.build();
+    copy(input, vpm);
+    add_faces();
+    run_both<ConcurrencyTag>(
+        [&] {
+          m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
+          m_tree.build();
+          m_tree.do_not_accelerate_distance_queries(); // closest() gives the hints
+        },
+        [&] {
+          m_boundary = Surface_boundary(m_mesh);
+          if(smoothing_radius > 0) {
+            Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
+            m_normals = std::move(smoothed.normals);
+            if(denoise) {
+              m_centroids = std::move(smoothed.centroids);
+              m_denoise_radius = smoothing_radius;
+            }
+          }
+          std::vector<Centroid_entry> entries;
+          entries.reserve(m_centroids.size());
+          for(std::size_t f = 0; f < m_centroids.size(); ++f)
+            entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
+          m_centroid_tree.insert(entries.begin(), entries.end());
+          m_centroid_tree.build();
+          const double size = 2. * std::sqrt(typical_area());
+          if(size > 0)
+            m_centroid_grid = Point_grid(m_centroids, size, 64);
+          if(m_max_area > 0)
+            m_occupancy = Point_grid(m_centroids, 2. * std::sqrt(m_max_area));
+        });
   }
 
   std::size_t number_of_faces() const { return m_centroids.size(); }
@@ -159,18 +147,14 @@ public:
   // corners (on its smoothed plane, about its smoothed centroid, if denoised)
   void add_inner_points(std::size_t f, std::vector<Eigen::Vector3d>& out) const
   {
-    const Mesh::Face_index face(static_cast<Mesh::size_type>(f));
-    Eigen::Vector3d p[3], g = Eigen::Vector3d::Zero();
-    int k = 0;
-    for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(face))) {
-      const auto& q = m_mesh.point(v);
-      p[k] = Eigen::Vector3d(q.x(), q.y(), q.z());
-      g += p[k++] / 3.;
-    }
-    const Eigen::Vector3d& n = m_normals[f];
+    const std::array<Eigen::Vector3d, 3> p = corners(f);
+    const Eigen::Vector3d g = p[0] / 3. + p[1] / 3. + p[2] / 3., &n = m_normals[f];
     for(const Eigen::Vector3d& q : p) {
       const Eigen::Vector3d half = 0.5 * (q - g);
-      out.push_back(m_denoise_radius > 0 ? Eigen::Vector3d(m_centroids[f] + half - half.dot(n) * n) : Eigen::Vector3d(g + half));
+      if(m_denoise_radius > 0)
+        out.push_back(m_centroids[f] + half - half.dot(n) * n);
+      else
+        out.push_back(g + half);
     }
   }
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
@@ -186,18 +170,13 @@ public:
   Eigen::Matrix3d second_moment(const Eigen::Vector3d& c) const
   {
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    for(auto f : m_mesh.faces()) {
-      Eigen::Vector3d p[3];
-      int k = 0;
-      for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(f))) {
-        const auto& q = m_mesh.point(v);
-        p[k++] = Eigen::Vector3d(q.x(), q.y(), q.z());
-      }
+    for(std::size_t f = 0; f < m_areas.size(); ++f) {
+      const std::array<Eigen::Vector3d, 3> p = corners(f);
       const Eigen::Vector3d g = (p[0] + p[1] + p[2]) / 3.; // the triangle's own (not a denoised) centroid
       Eigen::Matrix3d spread = (g - c) * (g - c).transpose();
       for(const Eigen::Vector3d& q : p)
         spread += (q - g) * (q - g).transpose() / 12.;
-      M += m_areas[static_cast<std::size_t>(f)] * spread;
+      M += m_areas[f] * spread;
     }
     return M;
   }
@@ -208,7 +187,8 @@ public:
   // lateral miss of less than 3 noise levels is the noise's tilt of the face)
   std::pair<Eigen::Vector3d, std::size_t> closest(const Eigen::Vector3d& p) const
   {
-    const auto hit = m_tree.closest_point_and_primitive(Kernel::Point_3(p.x(), p.y(), p.z()));
+    const Kernel::Point_3 query(p.x(), p.y(), p.z());
+    const auto hit = m_tree.closest_point_and_primitive(query, hint(query));
     const std::size_t f = static_cast<std::size_t>(hit.second.idx());
     const Eigen::Vector3d q(hit.first.x(), hit.first.y(), hit.first.z());
     if(!(m_denoise_radius > 0))
@@ -219,17 +199,28 @@ public:
     return {beside.norm() > 0.3 * m_denoise_radius ? Eigen::Vector3d(on_plane - beside) : on_plane, f};
   }
 
+  // Whether near_face(p) is surely beyond `bound`: no centroid is within
+  // sqrt(bound^2 + A) of p (A the largest area; see near_face()). Most
+  // points that a transformation maps off the surface are far from it,
+  // and the occupancy of coarse cells tells it without a tree query.
+  bool beyond(const Eigen::Vector3d& p, double bound) const
+  {
+    return m_max_area > 0 && CGAL::square(m_occupancy.cell_size()) >= CGAL::square(bound) + m_max_area &&
+           m_occupancy.empty_within_cell_size(p);
+  }
+
   // the face whose centroid is nearest to p, and the distance from p to its
   // plane: the distance to the surface up to O(h^2 k) for faces of size h, at
-  // a fraction of the cost of an exact closest-point query
+  // a fraction of the cost of an exact closest-point query. A face of area A
+  // whose centroid is d away gives at least sqrt(max(0, d^2 - A)).
   std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p) const
   {
-    Centroid_search search(m_centroid_tree, Kernel::Point_3(p.x(), p.y(), p.z()), 1);
-    const std::size_t f = boost::get<1>(search.begin()->first);
+    double d2;
+    const std::size_t f = nearest_centroid(p, d2);
     const double along = (p - m_centroids[f]).dot(m_normals[f]);
-    const double across2 = (std::max)(0., search.begin()->second - along * along);
+    const double across2 = (std::max)(0., d2 - along * along);
     // beyond the face (a coarse mesh, or an edge): the centroid distance bounds it
-    return {across2 <= m_areas[f] ? std::abs(along) : std::sqrt(search.begin()->second), f};
+    return {across2 <= m_areas[f] ? std::abs(along) : std::sqrt(d2), f};
   }
 
   template <class F>
@@ -243,28 +234,105 @@ public:
   }
 
 private:
-  // The search tree of the AABB tree's hints: the centroids of (at most)
-  // 2^18 faces, evenly strided, rather than a point of every face. A hint
-  // only starts the search (the closest point is exact), and near a point
-  // of a fine mesh any nearby face's is as good.
-  void accelerate_closest_queries()
+  // the copy of each input vertex, in a dynamic property (an array for
+  // CGAL's meshes: a std::map cost 1.2 s on a million vertices)
+  template <class PolygonMesh, class VertexPointMap>
+  void copy(const PolygonMesh& input, VertexPointMap vpm)
   {
-    std::vector<Tree::Point_and_primitive_id> hints;
-    const std::size_t n = m_centroids.size(), stride = (std::max<std::size_t>)(1, n >> 18);
-    for(std::size_t f = 0; f < n; f += stride)
-      hints.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()),
-                         Mesh::Face_index(static_cast<Mesh::size_type>(f)));
-    if(!hints.empty())
-      m_tree.accelerate_distance_queries(hints.begin(), hints.end());
+    auto map = get(CGAL::dynamic_vertex_property_t<Mesh::Vertex_index>(), input);
+    m_mesh.reserve(static_cast<Mesh::size_type>(num_vertices(input)), static_cast<Mesh::size_type>(num_edges(input)),
+                   static_cast<Mesh::size_type>(num_faces(input)));
+    for(auto v : vertices(input)) {
+      const auto& p = get(vpm, v);
+      put(map, v, m_mesh.add_vertex(
+          Kernel::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()))));
+    }
+    std::vector<Mesh::Vertex_index> face;
+    for(auto f : faces(input)) {
+      face.clear();
+      for(auto v : vertices_around_face(halfedge(f, input), input))
+        face.push_back(get(map, v));
+      if(m_mesh.add_face(face) == Mesh::null_face()) // non-manifold there: keep the triangle, unconnected
+        m_mesh.add_face(m_mesh.add_vertex(m_mesh.point(face[0])), m_mesh.add_vertex(m_mesh.point(face[1])),
+                        m_mesh.add_vertex(m_mesh.point(face[2])));
+    }
+  }
+
+  // the corners of face f
+  std::array<Eigen::Vector3d, 3> corners(std::size_t f) const
+  {
+    std::array<Eigen::Vector3d, 3> p;
+    int k = 0;
+    for(auto v : m_mesh.vertices_around_face(m_mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f))))) {
+      const auto& q = m_mesh.point(v);
+      p[k++] = Eigen::Vector3d(q.x(), q.y(), q.z());
+    }
+    return p;
+  }
+
+  // each face's centroid, unit normal and area
+  void add_faces()
+  {
+    const std::size_t n = m_mesh.number_of_faces();
+    m_centroids.reserve(n);
+    m_normals.reserve(n);
+    m_areas.reserve(n);
+    for(std::size_t f = 0; f < n; ++f) {
+      const std::array<Eigen::Vector3d, 3> p = corners(f);
+      const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
+      m_centroids.push_back((p[0] + p[1] + p[2]) / 3.);
+      m_areas.push_back(0.5 * cross.norm());
+      m_normals.push_back(cross.norm() > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero());
+      m_total_area += m_areas.back();
+      m_max_area = (std::max)(m_max_area, m_areas.back());
+    }
+  }
+
+  // The AABB tree's search starts at the face whose (smoothed) centroid is
+  // nearest, from that face's own centroid (a hint must lie on its face);
+  // the closest point it finds is exact.
+  Tree::Point_and_primitive_id hint(const Kernel::Point_3& query) const
+  {
+    double d2;
+    const std::size_t f = nearest_centroid(Eigen::Vector3d(query.x(), query.y(), query.z()), d2);
+    const std::array<Eigen::Vector3d, 3> p = corners(f);
+    const Eigen::Vector3d g = (p[0] + p[1] + p[2]) / 3.;
+    return Tree::Point_and_primitive_id(Kernel::Point_3(g.x(), g.y(), g.z()), Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+  }
+
+  // the face whose (smoothed) centroid is nearest to p, and its squared
+  // distance: from the grid near the surface, from the tree elsewhere
+  std::size_t nearest_centroid(const Eigen::Vector3d& p, double& d2) const
+  {
+    std::size_t f;
+    d2 = m_centroid_grid.nearest_within_cell_size(p, f);
+    if(f < m_centroids.size())
+      return f;
+    Centroid_search search(m_centroid_tree, Kernel::Point_3(p.x(), p.y(), p.z()), 1);
+    d2 = search.begin()->second;
+    return boost::get<1>(search.begin()->first);
+  }
+
+  // The centroid grid's cells hold a few centroids each where the faces are
+  // of the median area (or the mean one, if most are degenerate); where the
+  // faces are much smaller, the tree answers (cells of more than 64).
+  double typical_area() const
+  {
+    if(m_areas.empty())
+      return 0.;
+    std::vector<double> areas(m_areas);
+    std::nth_element(areas.begin(), areas.begin() + areas.size() / 2, areas.end());
+    return areas[areas.size() / 2] > 0 ? areas[areas.size() / 2] : m_total_area / static_cast<double>(areas.size());
   }
 
   Mesh m_mesh;
   Tree m_tree;
   Centroid_search::Tree m_centroid_tree;
+  Point_grid m_centroid_grid, m_occupancy; // cells of a few median, and of twice the largest, faces
   Surface_boundary m_boundary;
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
-  double m_total_area = 0;
+  double m_total_area = 0, m_max_area = 0;
   double m_denoise_radius = 0; // 0: the surface is its faces
 };
 
@@ -344,6 +412,9 @@ public:
     return M;
   }
 
+  // (no shortcut: near_face() tells)
+  bool beyond(const Eigen::Vector3d&, double) const { return false; }
+
   // the projection of p on the tangent plane of its nearest point (the point
   // itself beyond that point's disk), and that point
   std::pair<Eigen::Vector3d, std::size_t> closest(const Eigen::Vector3d& p) const
@@ -392,6 +463,8 @@ bool maps_onto(const Surface& surface, const Eigen::Matrix4d& T, const Eigen::Ma
                double tolerance)
 {
   const Eigen::Vector3d c = surface.centroid(f), q = (T * c.homogeneous()).head<3>();
+  if(surface.beyond(q, tolerance))
+    return false;
   const auto hit = surface.near_face(q);
   return hit.first <= tolerance && (normal_map * surface.normal(f)).normalized().dot(surface.normal(hit.second)) > 0.5;
 }

@@ -164,8 +164,10 @@ struct Group_context
   double mapping_error(const Eigen::Matrix4d& T) const
   {
     double sum = 0;
-    for(std::size_t f : probes)
-      sum += (std::min)(tolerance, surface.near_face((T * surface.centroid(f).homogeneous()).template head<3>()).first);
+    for(std::size_t f : probes) {
+      const Eigen::Vector3d q = (T * surface.centroid(f).homogeneous()).template head<3>();
+      sum += surface.beyond(q, tolerance) ? tolerance : (std::min)(tolerance, surface.near_face(q).first);
+    }
     return probes.empty() ? tolerance : sum / static_cast<double>(probes.size());
   }
 
@@ -693,7 +695,8 @@ Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
   const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level),
-                                        internal::noise_sets_tolerance(statistics.noise_level, statistics.scale));
+                                        internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
+                                        ConcurrencyTag());
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
 }
 

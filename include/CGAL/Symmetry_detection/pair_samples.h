@@ -8,7 +8,7 @@
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
-#include <CGAL/Symmetry_detection/internal/support_grid.h>
+#include <CGAL/Symmetry_detection/internal/point_grid.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -90,7 +90,7 @@ constexpr std::size_t patch_size = 12;
 // queries were half of the test's time on refined_elephant.off. The bound
 // rejects only what the exact sum would, and the sum is taken in patch
 // order, so the result is that of the exact test.
-inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A, const Support_grid& grid,
+inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A, const Point_grid& grid,
                           const Pairing_search::Tree& tree, double threshold)
 {
   CGAL_precondition(patch.size() <= patch_size);
@@ -244,7 +244,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   // distances as the tree's). Cells of 1, 2, 4, 8 distances: pairing on
   // refined_elephant.off in 3.38, 3.20, 2.30, 2.26 s (tree alone: 3.27 s);
   // 8 doubles it on blade.off, whose flat parts fill the cells.
-  const internal::Support_grid grid(normalised_support, 4. * alignment_tolerance * spacing);
+  const internal::Point_grid grid(normalised_support, 4. * alignment_tolerance * spacing);
   const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support.size()));
   std::vector<std::vector<Eigen::Vector3d> > patches(n);
   for(std::size_t i = 0; i < n; ++i) {

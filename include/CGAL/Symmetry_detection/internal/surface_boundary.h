@@ -43,6 +43,12 @@ public:
   template <class Mesh>
   explicit Surface_boundary(const Mesh& mesh)
   {
+    std::vector<typename Mesh::Halfedge_index> border_halfedges;
+    for(auto h : mesh.halfedges())
+      if(mesh.is_border(h) && !mesh.is_border(mesh.opposite(h)))
+        border_halfedges.push_back(h);
+    if(border_halfedges.empty()) // a closed surface: no vertex positions to sort
+      return;
     const std::vector<std::size_t> id = position_ids(mesh);
     typedef std::pair<std::size_t, std::size_t> Key;
     auto key = [&](typename Mesh::Halfedge_index h) {
@@ -50,9 +56,8 @@ public:
       return Key((std::min)(a, b), (std::max)(a, b));
     };
     std::vector<std::pair<Key, typename Mesh::Halfedge_index> > border;
-    for(auto h : mesh.halfedges())
-      if(mesh.is_border(h) && !mesh.is_border(mesh.opposite(h)))
-        border.emplace_back(key(h), h);
+    for(auto h : border_halfedges)
+      border.emplace_back(key(h), h);
     std::sort(border.begin(), border.end());
     // triangles at each border edge's positions: 1 per border edge, 2 per inner edge
     std::vector<std::size_t> triangles(border.size(), 0);

@@ -66,6 +66,8 @@ public:
     const auto hit = m_fine.near_face(p);
     return {hit.first, m_cell[hit.second]};
   }
+  // that of the fine surface, whose elements near_face() sees
+  bool beyond(const Eigen::Vector3d& p, double bound) const { return m_fine.beyond(p, bound); }
 
   template <class F>
   void for_each_neighbor(std::size_t c, F&& visit) const
