@@ -82,7 +82,8 @@ Smoothed_elements smoothed_elements(const Surface& surface, double radius)
 }
 
 // The input surface as the extraction needs it: a double-precision copy with
-// face adjacency, centroids, normals and areas, and an AABB tree. The
+// face adjacency, centroids, normals and areas, an AABB tree, and a k-d tree
+// and two grids of the centroids (nearest_centroid(), beyond()). The
 // extraction sees a surface as elements (faces here, points in
 // Point_set_index) with a centroid, a normal, an area and neighbours, and
 // two queries: closest() and near_face().

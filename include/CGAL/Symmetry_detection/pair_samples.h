@@ -247,7 +247,9 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const internal::Point_grid grid(normalised_support, 4. * alignment_tolerance * spacing);
   const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support.size()));
   std::vector<std::vector<Eigen::Vector3d> > patches(n);
-  for(std::size_t i = 0; i < n; ++i) {
+  std::vector<std::size_t> all_samples(n);
+  std::iota(all_samples.begin(), all_samples.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(all_samples, [&](std::size_t i) {
     const Eigen::Vector3d p = (P[i].point - c) / scale;
     internal::Pairing_search search(tree, internal::to_point(p), patch_neighbors);
     std::vector<Eigen::Vector3d> near;
@@ -256,7 +258,8 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     for(std::size_t k = near.size(); k >= 1 && patches[i].size() < internal::patch_size;
         k -= (std::max<std::size_t>)(1, near.size() / internal::patch_size))
       patches[i].push_back(near[k - 1]);
-  }
+    return true;
+  });
 
   // P', by a seeded partial Fisher-Yates shuffle of the surface samples;
   // corner samples are few and exact: every one is a source.
@@ -392,17 +395,20 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     }
     return true;
   });
-  std::size_t total = 0;
-  for(const std::vector<Transformation>& votes : found)
-    total += votes.size();
-  cloud.transformations.reserve(total);
+  // the slots' votes in slot order, copied in parallel (tens of megabytes)
+  std::vector<std::size_t> offset(n_sources + 1, 0);
   for(std::size_t slot = 0; slot < n_sources; ++slot) {
-    cloud.transformations.insert(cloud.transformations.end(), found[slot].begin(), found[slot].end());
-    std::vector<Transformation>().swap(found[slot]); // frees each slot once copied
+    offset[slot + 1] = offset[slot] + found[slot].size();
     cloud.pairs_tested += counts[slot].tested;
     cloud.rejected_signature += counts[slot].signature;
     cloud.rejected_alignment += counts[slot].alignment;
   }
+  cloud.transformations.resize(offset.back());
+  CGAL::for_each<ConcurrencyTag>(source_slots, [&](std::size_t slot) {
+    std::copy(found[slot].begin(), found[slot].end(), cloud.transformations.begin() + offset[slot]);
+    std::vector<Transformation>().swap(found[slot]); // frees each slot once copied
+    return true;
+  });
   return cloud;
 }
 
