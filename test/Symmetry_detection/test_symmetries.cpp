@@ -522,6 +522,65 @@ TEST(DetectSymmetriesUnderNoise, GearAtHalfAndOneEdge)
   expect_recall_under_noise(gear, 1., 4. / 9. - 1e-9, 9, 0.2);
 }
 
+namespace {
+
+// The point groups of the scene with `edges` mean edge lengths of noise, as
+// is and under a random similarity (scale 1e-2 to 1e2), each with the
+// similarity.
+std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(const sd_test::Scene& clean, double edges,
+                                                                               unsigned seed)
+{
+  const sd_test::Scene noisy = clean.with_noise(edges, seed);
+  sd_test::Random rnd(seed);
+  std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> out;
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                               rnd.in_ball(100.));
+    const sd_test::Scene scene = noisy.transformed_by(F);
+    std::vector<SD::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), SDP::default_values(), &stats);
+    out.emplace_back(SD::find_symmetry_group<Par>(scene.mesh, found, stats), F);
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
+{
+  // A ring of 8 asymmetric blobs is C8. Clean, it was C8v: the group's
+  // probes, a face every stride, fell on 9 of the 288 triangles of each
+  // row of the blobs, where mirrors mapped 85% of them and 61% of the
+  // surface. Under noise that sets the tolerance, the group holds its
+  // elements to the detection's noise floor: it was C8v, its mirrors
+  // mapping 78% at 5.5 times the rotations' RMS error.
+  for(double edges : {0., 0.5})
+    for(const auto& result : groups_under_noise(sd_test::ring_scene(48, 8), edges, 105))
+      EXPECT_EQ(result.first.name, "C8") << edges << " edges";
+  // The egg-shaped gear has its 17 turns and no element that reverses its
+  // axis (before: D18h at half an edge, its equator a mirror at 2.8 times
+  // the floor, and Dinfh at one edge). The mirrors through its axis that
+  // the detection keeps (see above) may be there.
+  for(double edges : {0.5, 1.})
+    for(const auto& result : groups_under_noise(sd_test::gear_scene(18), edges, 110)) {
+      const SD::Symmetry_group& group = result.first;
+      const Eigen::Matrix3d L = result.second.topLeftCorner<3, 3>();
+      const Eigen::Vector3d axis = (L * Eigen::Vector3d::UnitZ()).normalized();
+      EXPECT_FALSE(group.continuous) << edges << " edges";
+      std::vector<char> turns(18, 0);
+      for(const SD::Symmetry_group::Element& e : group.elements) {
+        const Eigen::Matrix3d Q = e.matrix.topLeftCorner<3, 3>();
+        EXPECT_GT((Q * axis).dot(axis), 0.999) << edges << " edges, " << group.name;
+        for(int k = 1; k < 18; ++k)
+          if((Q - Eigen::AngleAxisd(2 * M_PI * k / 18, axis).toRotationMatrix()).norm() < 0.05)
+            turns[k] = 1;
+      }
+      EXPECT_EQ(std::count(turns.begin(), turns.end(), 1), 17) << edges << " edges, " << group.name;
+    }
+}
+
 TEST(DetectSymmetriesUnderNoise, NoiseLevelIsMeasured)
 {
   // the measured noise level follows the added noise, and a clean mesh's

@@ -7,12 +7,14 @@
 #include <CGAL/Symmetry_detection/Symmetry_group.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/internal/point_group.h>
+#include <CGAL/Symmetry_detection/internal/random.h>
 
 #include <CGAL/for_each.h>
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -80,9 +82,9 @@ inline Eigen::Matrix4d about_point(const Eigen::Matrix3d& Q, const Eigen::Vector
   return T;
 }
 
-// What the symmetry-group search works with: the surface, strided subsets
-// of its elements and of its boundary edges to test transformations on, and
-// the detection's tolerance.
+// What the symmetry-group search works with: the surface, subsets of its
+// elements (one at random in each run of a stride) and of its boundary
+// edges to test transformations on, and the detection's tolerance.
 template <class Surface>
 struct Group_context
 {
@@ -90,13 +92,25 @@ struct Group_context
   std::vector<std::size_t> probes, coarse_probes, boundary_probes; // coarse: every 8th probe
   double probe_area = 0, coarse_probe_area = 0, boundary_probe_length = 0;
   double tolerance, global_area;
+  // Under noise that sets the tolerance, the detection keeps a mode only
+  // when its error is within 1.4 times the lowest (the noise floor: see
+  // extract_symmetries()); an element of the group is held to the same
+  // limit (a noisy egg-shaped gear maps 99.5% of itself across its
+  // equator, at 2.8 times the floor). Infinite on a clean input.
+  double error_limit = std::numeric_limits<double>::infinity();
 
   // `scale`: the input's length scale (`Detection_statistics::scale`)
   Group_context(const Surface& s, double tol, double area, double scale)
     : surface(s), tolerance(tol), global_area(area)
   {
-    const std::size_t stride = (std::max<std::size_t>)(1, surface.number_of_faces() / 2000);
-    for(std::size_t f = 0; f < surface.number_of_faces(); f += stride) {
+    // one face drawn at random from each run of `stride` (seeded): a face
+    // every `stride` would fall on a few columns of a structured mesh (a
+    // ring of 8 blobs of 288 triangles a row: 9 of them, where a mirror
+    // mapped 85% of the probes and 61% of the surface)
+    const std::size_t n = surface.number_of_faces(), stride = (std::max<std::size_t>)(1, n / 2000);
+    Random_generator random(0);
+    for(std::size_t start = 0; start < n; start += stride) {
+      const std::size_t f = start + static_cast<std::size_t>(random.index((std::min)(stride, n - start)));
       probes.push_back(f);
       probe_area += surface.area(f);
     }
@@ -140,22 +154,45 @@ struct Group_context
     return may_reverse() ? (std::max)(kept, mapped_area_ratio(T, true)) : kept;
   }
 
-  // Whether T maps at least `ratio` of the probes' area onto the surface
-  // (orientation kept or reversed) and half of the boundary's length onto
-  // the boundary: a near-symmetry of a sheet maps almost none of it, while
-  // a true symmetry of a real part may map less than the area (the blade of
-  // CGAL's data set: 60%, its rim being tessellated unevenly). Each test
-  // stops as soon as it cannot pass: most candidates of a search fail early,
-  // and the area is first tested on the coarse probes, 10 points less
-  // demanding (4 standard deviations of their share at 85% for 2000 probes),
-  // which rejects most at an eighth of the cost.
-  bool maps_at_least(const Eigen::Matrix4d& T, double ratio) const
+  // Whether T is a symmetry of the whole surface: it maps at least
+  // `global_area` of the probes' area onto the surface (orientation kept or
+  // reversed) and half of the boundary's length onto the boundary (a
+  // near-symmetry of a sheet maps almost none of it, while a true symmetry
+  // of a real part may map less than the area: the blade of CGAL's data
+  // set, 60%, its rim being tessellated unevenly), within the error limit.
+  // Each test stops as soon as it cannot pass: most candidates of a search
+  // fail early, and the coarse probes are tested first, less demanding (by
+  // 10 points of area, 4 standard deviations of their share at 85% for 2000
+  // probes, and by 25% of error, over which their mean spreads by a few
+  // percent), which rejects most at an eighth of the cost.
+  bool holds(const Eigen::Matrix4d& T) const
   {
+    const bool limited = error_limit < std::numeric_limits<double>::infinity();
+    if(limited && !mean_error_at_most(T, 1.25 * error_limit, coarse_probes))
+      return false;
     auto maps_area = [&](bool reverse) {
-      return maps_area_at_least(T, ratio - 0.1, reverse, coarse_probes, coarse_probe_area) &&
-             maps_area_at_least(T, ratio, reverse, probes, probe_area);
+      return maps_area_at_least(T, global_area - 0.1, reverse, coarse_probes, coarse_probe_area) &&
+             maps_area_at_least(T, global_area, reverse, probes, probe_area);
     };
-    return (maps_area(false) || (may_reverse() && maps_area(true))) && maps_boundary_at_least(T, 0.5);
+    return (maps_area(false) || (may_reverse() && maps_area(true))) && maps_boundary_at_least(T, 0.5) &&
+           (!limited || mean_error_at_most(T, error_limit, probes));
+  }
+
+  bool mean_error_at_most(const Eigen::Matrix4d& T, double limit, const std::vector<std::size_t>& among) const
+  {
+    const double budget = limit * static_cast<double>(among.size());
+    double sum = 0;
+    for(std::size_t f : among)
+      if((sum += capped_error(T, f)) > budget)
+        return false;
+    return !among.empty();
+  }
+
+  // the distance from face f's centroid mapped by T to the surface, capped at the tolerance
+  double capped_error(const Eigen::Matrix4d& T, std::size_t f) const
+  {
+    const Eigen::Vector3d q = (T * surface.centroid(f).homogeneous()).template head<3>();
+    return surface.beyond(q, tolerance) ? tolerance : (std::min)(tolerance, surface.near_face(q).first);
   }
 
   // the mean distance from the probes mapped by T to the surface, each
@@ -164,10 +201,8 @@ struct Group_context
   double mapping_error(const Eigen::Matrix4d& T) const
   {
     double sum = 0;
-    for(std::size_t f : probes) {
-      const Eigen::Vector3d q = (T * surface.centroid(f).homogeneous()).template head<3>();
-      sum += surface.beyond(q, tolerance) ? tolerance : (std::min)(tolerance, surface.near_face(q).first);
-    }
+    for(std::size_t f : probes)
+      sum += capped_error(T, f);
     return probes.empty() ? tolerance : sum / static_cast<double>(probes.size());
   }
 
@@ -298,7 +333,7 @@ std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& con
     return std::nullopt;
   const double angle = 2 * M_PI * 0.381966 / principal->order; // golden section of the step
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, principal->direction).toRotationMatrix();
-  if(!context.maps_at_least(about_point(R, c), context.global_area))
+  if(!context.holds(about_point(R, c)))
     return std::nullopt;
   return principal->direction;
 }
@@ -318,7 +353,7 @@ std::vector<Eigen::Matrix3d> with_elements_across(const Group_context<Surface>& 
   const Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity() - 2 * across * across.transpose();
   const Eigen::Matrix3d half_turn = Eigen::AngleAxisd(M_PI, across).toRotationMatrix();
   for(const Eigen::Matrix3d& Q : {mirror, half_turn})
-    if(context.maps_at_least(about_point(Q, c), context.global_area))
+    if(context.holds(about_point(Q, c)))
       elements.push_back(Q);
   return elements;
 }
@@ -345,7 +380,7 @@ void search_circle(const Group_context<Surface>& context, const Eigen::Vector3d&
     auto test = [&](int k) { // k in [0, 2 steps): direction(k + steps) = -direction(k), the same isometry
       signed char& m = maps[k % steps];
       if(m < 0)
-        m = context.maps_at_least(about_point(isometry(k % steps), c), context.global_area) ? 1 : 0;
+        m = context.holds(about_point(isometry(k % steps), c)) ? 1 : 0;
       return m == 1;
     };
     // the last direction of the run from k (which maps) before `limit`
@@ -498,7 +533,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
       continue;
     bool holds = true;
     for(std::size_t e = group.elements.size(); e < trial.size() && holds; ++e)
-      holds = context.maps_at_least(about_point(trial[e], c), context.global_area);
+      holds = context.holds(about_point(trial[e], c));
     if(!holds)
       continue;
     group.elements = std::move(trial);
@@ -535,6 +570,17 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
   return generate_group(context, offered, c);
 }
 
+// The lowest mapping error of the candidates (infinite if there is none).
+template <class Surface>
+double noise_floor(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
+                   const std::vector<std::size_t>& candidates)
+{
+  double floor = std::numeric_limits<double>::infinity();
+  for(std::size_t k : candidates)
+    floor = (std::min)(floor, context.mapping_error(symmetries[k].matrix));
+  return floor;
+}
+
 // The `global_area_ratio` of np, once the statistics are known to be those of a detection.
 template <class NamedParameters>
 double global_area_ratio(const Detection_statistics& statistics, const NamedParameters& np)
@@ -549,18 +595,23 @@ template <class ConcurrencyTag, class Surface>
 Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>& symmetries,
                                    const Detection_statistics& statistics, double global_area)
 {
-  const Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale);
+  Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale);
   Symmetry_group group;
   const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
+  if(noise_sets_tolerance(statistics.noise_level, statistics.scale))
+    context.error_limit = 1.4 * noise_floor(context, symmetries, candidates);
   // A symmetry of the whole surface fixes its area centroid: the group is
   // generated about it first (the point the candidates fix is not precise
   // where they slide along large flat faces), then about that point if it
-  // is elsewhere (regions of 85%) and gives a larger group.
+  // is elsewhere (regions of 85%), or if there is an error limit (a noisy
+  // surface's area centroid may be off its axis by a fraction of the
+  // tolerance: a noisy ring of 8 then errs by 1.45 times the floor at
+  // 180 degrees), and gives a larger group.
   group.center = context.area_centroid();
   Generated_group generated = generate_group(context, symmetries, candidates, group.center);
   std::vector<std::size_t> consistent = candidates;
   const Eigen::Vector3d fixed = common_fixed_point(symmetries, consistent, statistics.tolerance, group.center);
-  if((fixed - group.center).norm() > statistics.tolerance) {
+  if((fixed - group.center).norm() > statistics.tolerance || context.error_limit < std::numeric_limits<double>::infinity()) {
     Generated_group other = generate_group(context, symmetries, consistent, fixed);
     if(other.elements.size() > generated.elements.size()) {
       generated = std::move(other);
@@ -613,7 +664,9 @@ group is generated about it, from the candidates that fix it within the
 detection's tolerance; if the point the candidates fix (least squares, a
 candidate that misses it by more than the tolerance dropped) is elsewhere,
 the group generated about that point is taken when it is larger (regions
-of 85% need not fix the centroid). After the candidates come the
+of 85% need not fix the centroid; under noise that sets the tolerance, that
+point is tried wherever it is, as the area centroid of a noisy surface may
+be off its axes by enough to exceed the error limit below). After the candidates come the
 isometries the votes may have missed: a global symmetry maps the surface's
 inertia tensor about the centroid to itself, so the eigenvectors of single
 eigenvalues are tried as mirror normals and 2-fold axes (and as axes of
@@ -627,7 +680,13 @@ generate is finite (at most 240 elements; two elements are the same within
 0.1 in Frobenius norm) and every new element of it maps at least
 `global_area_ratio` of the surface onto the surface, within the tolerance
 (`statistics.tolerance`) and with agreeing normals, as the detection's
-regions do. Where the boundary is part of the shape (edges of one triangle
+regions do. Under noise that sets the tolerance (\ref SD_noise), where a
+symmetry's error is the noise floor and the tolerance is loose, an element
+must also map the surface's probes within 1.4 times the lowest mean
+distance of the candidates (each distance capped at the tolerance), as
+the detection keeps only the modes within 1.4 times the lowest error: a
+noisy egg-shaped gear maps 99.5% of itself across its equator, at 2.8
+times that floor. Where the boundary is part of the shape (edges of one triangle
 only, compared by position; its length times `statistics.scale` at least a
 quarter of the area: a sheet, an open box, not a few holes of a closed
 scan), an element must also map half of the boundary's length within the
