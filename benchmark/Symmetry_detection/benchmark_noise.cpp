@@ -2,8 +2,11 @@
 // truth (three rigid copies, a ring of 8, a mirror pair, an 18-tooth gear)
 // with isotropic Gaussian vertex noise of 0, 0.25, 0.5, 1 and 2 mean edge
 // lengths; a truth is found within 1% of the diagonal (mean point error).
+// `+group`: the recall once find_symmetry_group() has added the elements of
+// the input's point group that no vote found, as the program reports them,
+// and the group's name.
 // Usage: benchmark_noise [scene [noise]]   (scene: copies ring mirror gear)
-#include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #include "ground_truth.h"
 
@@ -26,8 +29,9 @@ int main(int argc, char** argv)
       {"ring", sd_test::ring_scene(48, 8)},
       {"mirror", sd_test::mirror_scene(46)},
       {"gear", sd_test::gear_scene(18)}};
-  std::printf("%-8s %6s %7s %7s %10s %9s %6s %8s %10s %9s  %s\n", "scene", "noise", "faces", "truths", "recall",
-              "precision", "found", "samples", "neighbors", "total ms", "sample/pair/cluster/extract ms");
+  std::printf("%-8s %6s %7s %7s %10s %9s %6s %8s %10s %9s  %-30s %7s %s\n", "scene", "noise", "faces", "truths", "recall",
+              "precision", "found", "samples", "neighbors", "total ms", "sample/pair/cluster/extract ms", "+group",
+              "group");
   for(const auto& named : scenes) {
     if(!only.empty() && only != named.first)
       continue;
@@ -42,10 +46,18 @@ int main(int argc, char** argv)
       for(const SD::Symmetry& s : found)
         matrices.push_back(s.matrix);
       const sd_test::Score score = sd_test::score(matrices, scene);
-      std::printf("%-8s %6.2f %7zu %7zu %4zu (%3.0f%%) %8.0f%% %6zu %8zu %10zu %9.0f  %.0f/%.0f/%.0f/%.0f\n",
+      const std::size_t detected = found.size();
+      const SD::Symmetry_group group = SD::find_symmetry_group<Par>(scene.mesh, found, stats);
+      for(std::size_t k = detected; k < found.size(); ++k)
+        matrices.push_back(found[k].matrix);
+      const sd_test::Score completed = sd_test::score(matrices, scene);
+      char stages[64];
+      std::snprintf(stages, sizeof stages, "%.0f/%.0f/%.0f/%.0f", stats.timings_ms[0], stats.timings_ms[1],
+                    stats.timings_ms[2], stats.timings_ms[3]);
+      std::printf("%-8s %6.2f %7zu %7zu %4zu (%3.0f%%) %8.0f%% %6zu %8zu %10zu %9.0f  %-30s %6.0f%% %s\n",
                   named.first.c_str(), level, static_cast<std::size_t>(num_faces(scene.mesh)), score.truths, score.found,
-                  100 * score.recall(), 100 * score.precision(), found.size(), stats.samples, stats.number_of_neighbors,
-                  ms, stats.timings_ms[0], stats.timings_ms[1], stats.timings_ms[2], stats.timings_ms[3]);
+                  100 * score.recall(), 100 * score.precision(), detected, stats.samples, stats.number_of_neighbors,
+                  ms, stages, 100 * completed.recall(), group.name.c_str());
       std::fflush(stdout);
     }
   }
