@@ -98,6 +98,7 @@ struct Group_context
   // limit (a noisy egg-shaped gear maps 99.5% of itself across its
   // equator, at 2.8 times the floor). Infinite on a clean input.
   double error_limit = std::numeric_limits<double>::infinity();
+  bool has_error_limit() const { return error_limit < std::numeric_limits<double>::infinity(); }
 
   // `scale`: the input's length scale (`Detection_statistics::scale`)
   Group_context(const Surface& s, double tol, double area, double scale)
@@ -167,7 +168,7 @@ struct Group_context
   // percent), which rejects most at an eighth of the cost.
   bool holds(const Eigen::Matrix4d& T) const
   {
-    const bool limited = error_limit < std::numeric_limits<double>::infinity();
+    const bool limited = has_error_limit();
     if(limited && !mean_error_at_most(T, 1.25 * error_limit, coarse_probes))
       return false;
     auto maps_area = [&](bool reverse) {
@@ -178,6 +179,7 @@ struct Group_context
            (!limited || mean_error_at_most(T, error_limit, probes));
   }
 
+  // whether the mean of `capped_error()` over `among` is at most `limit`
   bool mean_error_at_most(const Eigen::Matrix4d& T, double limit, const std::vector<std::size_t>& among) const
   {
     const double budget = limit * static_cast<double>(among.size());
@@ -605,13 +607,13 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>
   // where they slide along large flat faces), then about that point if it
   // is elsewhere (regions of 85%), or if there is an error limit (a noisy
   // surface's area centroid may be off its axis by a fraction of the
-  // tolerance: a noisy ring of 8 then errs by 1.45 times the floor at
+  // tolerance: a noisy ring of 8 then errs by 1.5 times the floor at
   // 180 degrees), and gives a larger group.
   group.center = context.area_centroid();
   Generated_group generated = generate_group(context, symmetries, candidates, group.center);
   std::vector<std::size_t> consistent = candidates;
   const Eigen::Vector3d fixed = common_fixed_point(symmetries, consistent, statistics.tolerance, group.center);
-  if((fixed - group.center).norm() > statistics.tolerance || context.error_limit < std::numeric_limits<double>::infinity()) {
+  if((fixed - group.center).norm() > statistics.tolerance || context.has_error_limit()) {
     Generated_group other = generate_group(context, symmetries, consistent, fixed);
     if(other.elements.size() > generated.elements.size()) {
       generated = std::move(other);
