@@ -366,12 +366,14 @@ int main(int argc, char** argv)
     SD::Symmetry_group group;
     const auto group_start = std::chrono::steady_clock::now();
     if(options.group && points.empty())
-      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats);
+      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats,
+                                                                       CGAL::parameters::random_seed(options.seed));
     else if(options.group)
       group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
           points, symmetries, stats,
           CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
+              .random_seed(options.seed));
     const double group_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - group_start).count();
     if(!options.quiet && isatty_stderr())

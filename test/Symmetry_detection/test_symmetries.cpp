@@ -559,6 +559,18 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   for(double edges : {0., 0.5})
     for(const auto& result : groups_under_noise(sd_test::ring_scene(48, 8), edges, 105))
       EXPECT_EQ(result.first.name, "C8") << edges << " edges";
+  {
+    // the probes follow `random_seed`; the group does not depend on it
+    const Mesh ring = sd_test::ring_scene(48, 8).mesh;
+    std::vector<SD::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(ring, std::back_inserter(found), SDP::default_values(), &stats);
+    for(unsigned seed : {1u, 2u}) {
+      std::vector<SD::Symmetry> symmetries = found;
+      EXPECT_EQ(SD::find_symmetry_group<Par>(ring, symmetries, stats, CGAL::parameters::random_seed(seed)).name, "C8")
+          << "seed " << seed;
+    }
+  }
   // The egg-shaped gear has its 17 turns and no element that reverses its
   // axis (before: D18h at half an edge, its equator a mirror at 2.8 times
   // the floor, and Dinfh at one edge). The mirrors through its axis that

@@ -100,8 +100,9 @@ struct Group_context
   double error_limit = std::numeric_limits<double>::infinity();
   bool has_error_limit() const { return error_limit < std::numeric_limits<double>::infinity(); }
 
-  // `scale`: the input's length scale (`Detection_statistics::scale`)
-  Group_context(const Surface& s, double tol, double area, double scale)
+  // `scale`: the input's length scale (`Detection_statistics::scale`);
+  // `seed`: of the probes' choice
+  Group_context(const Surface& s, double tol, double area, double scale, unsigned int seed)
     : surface(s), tolerance(tol), global_area(area)
   {
     // one face drawn at random from each run of `stride` (seeded): a face
@@ -109,7 +110,7 @@ struct Group_context
     // ring of 8 blobs of 288 triangles a row: 9 of them, where a mirror
     // mapped 85% of the probes and 61% of the surface)
     const std::size_t n = surface.number_of_faces(), stride = (std::max<std::size_t>)(1, n / 2000);
-    Random_generator random(0);
+    Random_generator random(seed);
     for(std::size_t start = 0; start < n; start += stride) {
       const std::size_t f = start + static_cast<std::size_t>(random.index((std::min)(stride, n - start)));
       probes.push_back(f);
@@ -583,6 +584,13 @@ double noise_floor(const Group_context<Surface>& context, const std::vector<Symm
   return floor;
 }
 
+// The `random_seed` of np (0 if absent).
+template <class NamedParameters>
+unsigned int random_seed(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::random_seed), 0u);
+}
+
 // The `global_area_ratio` of np, once the statistics are known to be those of a detection.
 template <class NamedParameters>
 double global_area_ratio(const Detection_statistics& statistics, const NamedParameters& np)
@@ -595,9 +603,9 @@ double global_area_ratio(const Detection_statistics& statistics, const NamedPara
 
 template <class ConcurrencyTag, class Surface>
 Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>& symmetries,
-                                   const Detection_statistics& statistics, double global_area)
+                                   const Detection_statistics& statistics, double global_area, unsigned int seed)
 {
-  Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale);
+  Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale, seed);
   Symmetry_group group;
   const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
   if(noise_sets_tolerance(statistics.noise_level, statistics.scale))
@@ -734,6 +742,7 @@ finite part may have no room for them.
 \cgalNamedParamsBegin
 \cgalParam{`vertex_point_map`, the points of `mesh`, a readable property map, `get(CGAL::vertex_point\, mesh)`}
 \cgalParam{`parameters::global_area_ratio`, smallest region of an element of the group\, over the total area, `double`, 0.85}
+\cgalParam{`random_seed`, seed of the choice of the probe faces, `unsigned int`, 0}
 \cgalNamedParamsEnd
 
 \returns the group; its elements index `symmetries`; `C1` with no element
@@ -758,7 +767,8 @@ Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry
   const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level),
                                         internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
                                         ConcurrencyTag());
-  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
+  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area,
+                                                       internal::random_seed(np));
 }
 
 /*!
@@ -772,7 +782,7 @@ holds indices of points).
 \param points the input of `detect_symmetries()`
 \param symmetries its output, in its order; the composed elements are appended
 \param statistics what `detect_symmetries()` measured
-\param np `point_map` and `normal_map` (required), and `parameters::global_area_ratio`
+\param np `point_map` and `normal_map` (required), `parameters::global_area_ratio` and `random_seed`
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class NamedParameters
 #ifndef DOXYGEN_RUNNING
@@ -790,7 +800,8 @@ Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetr
   const internal::Point_set_index surface(std::move(positions), std::move(normals), ConcurrencyTag(),
                                           internal::normal_smoothing_radius(statistics.noise_level),
                                           internal::noise_sets_tolerance(statistics.noise_level, statistics.scale));
-  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area);
+  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area,
+                                                       internal::random_seed(np));
 }
 
 } // namespace Symmetry_detection
