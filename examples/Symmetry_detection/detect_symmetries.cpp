@@ -10,6 +10,7 @@
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
+#include <CGAL/Symmetry_detection/orient_normals.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -17,7 +18,6 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/jet_estimate_normals.h>
-#include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -188,8 +188,9 @@ std::string extension(const std::string& path)
 }
 
 // A point set with normals; without normals in the file they are estimated
-// (jet fit on 18 neighbours) and oriented (minimum spanning tree), and the
-// points MST cannot orient are dropped.
+// (jet fit on 18 neighbours) and oriented (minimum spanning tree on each part
+// of the set: a scan of several objects keeps them all), and the points left
+// unoriented are dropped, with a message.
 Point_set read_points(const std::string& path, bool quiet)
 {
   Point_set points;
@@ -212,7 +213,11 @@ Point_set read_points(const std::string& path, bool quiet)
       std::fprintf(stderr, "detect_symmetries: %s has no normals for every point: estimating and orienting them\n",
                    path.c_str());
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(points, 18, np);
-    points.erase(CGAL::mst_orient_normals(points, 18, np), points.end());
+    const std::size_t read = points.size();
+    points.erase(SD::orient_normals_per_component<CGAL::Parallel_if_available_tag>(points, 18, np), points.end());
+    if(!quiet && points.size() < read)
+      std::fprintf(stderr, "detect_symmetries: %zu points of %s left unoriented, dropped\n", read - points.size(),
+                   path.c_str());
     if(points.size() < 20)
       fail("cannot orient the normals of " + path);
   }

@@ -25,5 +25,6 @@
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/Symmetry_group.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
+#include <CGAL/Symmetry_detection/orient_normals.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

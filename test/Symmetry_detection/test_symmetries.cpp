@@ -4,6 +4,7 @@
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
+#include <CGAL/Symmetry_detection/orient_normals.h>
 
 #include "brute_force_group.h"
 #include "ground_truth.h"
@@ -17,6 +18,8 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 
 #include <fstream>
@@ -207,6 +210,50 @@ TEST(DetectSymmetries, PointSetOfThreeCopiesUnderRandomSimilarities)
       for(std::size_t id : found[k].region_faces)
         ASSERT_LT(id, points.size());
     }
+  }
+}
+
+TEST(DetectSymmetries, PointSetOfSeparateCopiesWithEstimatedNormals)
+{
+  // the three copies' vertices without normals, as a scan of separate objects
+  // gives them: normals estimated by jet fits and oriented per component.
+  // CGAL::mst_orient_normals() alone orients part of one copy; here every
+  // point is oriented, outward (as the mesh's normal there), and the three
+  // symmetries are found, as is and under a random similarity.
+  const Copies_scene scene(41, random_placements(42, 3));
+  const auto np = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  sd_test::Random rnd(57);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
+                                                               rnd.in_ball(100. * 12.));
+    const std::vector<Point_with_normal> scan = scan_of(sd_test::transformed(scene.mesh, F));
+    std::map<sd_test::K::Point_3, sd_test::K::Vector_3> outward(scan.begin(), scan.end());
+    std::vector<Point_with_normal> points;
+    for(const Point_with_normal& p : scan)
+      points.emplace_back(p.first, CGAL::NULL_VECTOR);
+    CGAL::jet_estimate_normals<Par>(points, 18, np);
+    std::vector<Point_with_normal> by_mst = points;
+    EXPECT_LT(std::distance(by_mst.begin(), CGAL::mst_orient_normals(by_mst, 18, np)), std::ptrdiff_t(points.size() / 2));
+    std::vector<Point_with_normal> in_sequence = points;
+    ASSERT_TRUE(SD::orient_normals_per_component<Par>(points, 18, np) == points.end()) << "trial " << trial;
+    ASSERT_TRUE(SD::orient_normals_per_component(in_sequence, 18, np) == in_sequence.end());
+    ASSERT_TRUE(points == in_sequence) << "the result depends on the threads";
+    // of the normals that the jet fits estimate within 60 degrees of the
+    // mesh's (not at the blobs' poles, whose neighbourhoods are rows of
+    // points), the outward ones
+    std::size_t estimated = 0, agree = 0;
+    for(const Point_with_normal& p : points) {
+      const sd_test::K::Vector_3 n = outward.at(p.first);
+      const double c = p.second * n / std::sqrt(n.squared_length());
+      estimated += std::abs(c) >= 0.5;
+      agree += c >= 0.5;
+    }
+    EXPECT_GT(estimated, 0.95 * points.size()) << "trial " << trial;
+    EXPECT_GT(agree, 0.99 * estimated) << "trial " << trial;
+    const std::vector<SD::Symmetry> found = detect_points(points);
+    expect_top_results_are(found, scene, F, 0.005);
   }
 }
 
