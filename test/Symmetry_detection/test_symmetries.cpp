@@ -680,6 +680,45 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
   }
 }
 
+TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
+{
+  // the vertices of the 18-tooth gear with 0.5 mean edge of noise, and the
+  // noisy mesh's normals, as is and under a random similarity: at least 6
+  // rotations about its axis, whose angles err by less than 0.15 degree on
+  // average (signed, about the axis) and 0.4 at most. Measured on the
+  // smoothed points but found nearest among the input's, they were all
+  // 0.4 to 0.8 degree off the same way (the saw teeth make the smoothing
+  // shift points along the rim); now 0.3 at most, either way.
+  const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.5, 110);
+  sd_test::Random rnd(111);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                               rnd.in_ball(100.));
+    const Eigen::Vector3d axis = F.topLeftCorner<3, 3>().col(2).normalized();
+    const std::vector<SD::Symmetry> found = detect_points(scan_of(noisy.transformed_by(F).mesh));
+    std::vector<double> errors;
+    for(const SD::Symmetry& s : found) {
+      const Eigen::Matrix3d L = s.matrix.topLeftCorner<3, 3>();
+      const double scale = std::cbrt(L.determinant());
+      if(!(scale > 0))
+        continue;
+      const Eigen::AngleAxisd r(Eigen::Matrix3d(L / scale));
+      if(std::abs(r.axis().dot(axis)) < std::cos(2 * M_PI / 180) || r.angle() > M_PI - 0.1)
+        continue;
+      const double degrees = (r.axis().dot(axis) > 0 ? 1. : -1.) * r.angle() * 180 / M_PI;
+      errors.push_back(std::remainder(degrees, 20.));
+    }
+    ASSERT_GE(errors.size(), 6u) << "trial " << trial;
+    double sum = 0;
+    for(double e : errors) {
+      sum += e;
+      EXPECT_LT(std::abs(e), 0.4) << "trial " << trial;
+    }
+    EXPECT_LT(std::abs(sum / errors.size()), 0.15) << "trial " << trial;
+  }
+}
+
 // ---- point groups of CGAL's meshes ---------------------------------------
 
 namespace {

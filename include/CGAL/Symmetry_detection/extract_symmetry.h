@@ -351,8 +351,8 @@ public:
   static constexpr unsigned int k = 8;
 
   // `smoothing_radius` and `denoise` as for Surface_index (noisy scans: the
-  // points are then the smoothed ones, the neighbours and the nearest point
-  // found among the input's)
+  // points are then the smoothed ones, their neighbours and areas those of
+  // the input's)
   template <class ConcurrencyTag>
   Point_set_index(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, ConcurrencyTag,
                   double smoothing_radius = 0, bool denoise = false)
@@ -387,8 +387,20 @@ public:
     if(smoothing_radius > 0) {
       Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
       m_normals = std::move(smoothed.normals);
-      if(denoise)
+      if(denoise) {
+        // the nearest element is found among the smoothed points, whose
+        // planes closest() answers with: the nearest input point's smoothed
+        // point is off by the smoothing's shift, the same way all around a
+        // shape (measured: the rotations of a noisy saw-toothed gear biased
+        // by 0.5 degree, one way)
         m_points = std::move(smoothed.centroids);
+        entries.clear();
+        for(std::size_t i = 0; i < m_points.size(); ++i)
+          entries.emplace_back(to_point(m_points[i]), i);
+        m_tree.clear();
+        m_tree.insert(entries.begin(), entries.end());
+        m_tree.build();
+      }
     }
   }
 
