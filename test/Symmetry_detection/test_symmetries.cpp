@@ -719,6 +719,31 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
   }
 }
 
+TEST(DetectSymmetriesUnderNoise, ScanOfGearAtAQuarterEdge)
+{
+  // the noisy gear's vertices without normals, estimated and oriented as the
+  // program does it, as is and under a random similarity: the fits of the
+  // samples see its teeth and measured no noise, and no rotation was found;
+  // measured at the points as at a mesh's vertices, 7 of its 9 at least
+  const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.25, 7);
+  const auto np = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  sd_test::Random rnd(112);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
+                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
+                                                               rnd.in_ball(100.));
+    const sd_test::Scene scene = noisy.transformed_by(F);
+    std::vector<Point_with_normal> points;
+    for(auto v : vertices(scene.mesh))
+      points.emplace_back(scene.mesh.point(v), CGAL::NULL_VECTOR);
+    CGAL::jet_estimate_normals<Par>(points, 18, np);
+    points.erase(SD::orient_normals_per_component<Par>(points, 18, np), points.end());
+    const sd_test::Score score = sd_test::score(matrices_of(detect_points(points)), scene);
+    EXPECT_GE(score.recall(), 7. / 9. - 1e-9) << "trial " << trial;
+  }
+}
+
 // ---- point groups of CGAL's meshes ---------------------------------------
 
 namespace {

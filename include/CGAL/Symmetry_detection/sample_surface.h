@@ -64,6 +64,19 @@ double mesh_vertex_noise(const PolygonMesh& mesh, const VertexPointMap& vpm, con
   return vertex_noise<ConcurrencyTag>(queries, positions, p, scale);
 }
 
+// The noise at the points of a point set (`vertex_noise()`), measured at at
+// most 256 of them, evenly strided in the input's order, on the support.
+template <class ConcurrencyTag>
+double point_noise(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& support,
+                   const Sampling_parameters& p, double scale)
+{
+  std::vector<Eigen::Vector3d> queries;
+  const std::size_t stride = (std::max<std::size_t>)(1, points.size() / 256);
+  for(std::size_t i = 0; i < points.size(); i += stride)
+    queries.push_back(points[i]);
+  return vertex_noise<ConcurrencyTag>(queries, support, p, scale);
+}
+
 // The positions and unit normals of a point range (point_map, normal_map).
 template <class PointRange, class NamedParameters>
 void point_set_coordinates(const PointRange& points, const NamedParameters& np, std::vector<Eigen::Vector3d>& positions,
@@ -302,8 +315,11 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   std::vector<Eigen::Vector3d> orientation(n_samples);
   for(std::size_t i = 0; i < n_samples; ++i)
     orientation[i] = triangles[drawn[i].face].normal;
+  // the vertices' noise, if larger: points drawn on a face interpolate it, by
+  // 1/sqrt(2) on average
   internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result,
-                                       internal::mesh_vertex_noise<ConcurrencyTag>(mesh, vpm, p, result.scale));
+                                       internal::mesh_vertex_noise<ConcurrencyTag>(mesh, vpm, p, result.scale) /
+                                           std::sqrt(2.));
 
   add_corner_samples(triangles, corners, positions, p, result);
   return result;
@@ -325,7 +341,9 @@ of samples), so that the fits cover the same relative neighbourhood as on a
 mesh. Samples are drawn among the support points with probability
 proportional to their area, and `Sample::face` is the index of the point in
 `points` (in iteration order). A point set has no edges, hence no corner
-samples (`sharp_angle` is not used).
+samples (`sharp_angle` is not used). The noise is also measured at the
+points as at a mesh's vertices (at most 256 of them, on the support), and
+that level is taken if it is larger, as is: the samples are points.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
@@ -416,7 +434,11 @@ Sample_set sample_surface(const PointRange& points,
     orientation[k] = normal[ids[i]];
   }
   result.drawn = p.n_samples;
-  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result);
+  // the points' noise measured as a mesh's vertices' is, if larger (the
+  // samples are points: not scaled): on a gear's noisy vertices at a
+  // quarter of an edge, the samples' fits see its teeth and measure none
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result,
+                                       internal::point_noise<ConcurrencyTag>(position, result.support, p, result.scale));
   return result;
 }
 

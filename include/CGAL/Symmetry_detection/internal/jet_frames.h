@@ -161,7 +161,8 @@ inline double noise_of_fits(double residual_n, double residual_2n)
 // on n points is its noise, another one's noise is taken as 0 (its residual
 // is the shape's). The level is the median over (at most 256 evenly strided)
 // drawn samples, so a clean surface with creases has none, or a mesh's
-// `vertex_level` (`vertex_noise()`) over sqrt(2) if that is larger.
+// `least_level` if that is larger (the noise that `vertex_noise()` measures
+// at the input's vertices or points, scaled to the samples).
 //
 // Noise makes the curvatures of a small fit meaningless, so the
 // neighbourhood doubles (from `number_of_neighbors`, to at most 1024 points
@@ -174,7 +175,7 @@ inline double noise_of_fits(double residual_n, double residual_2n)
 template <class ConcurrencyTag>
 Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
                                 const Jet_tree& tree, std::size_t support_size, const Sampling_parameters& p,
-                                double scale, double vertex_level = 0.)
+                                double scale, double least_level = 0.)
 {
   std::vector<std::size_t> subset;
   for(std::size_t i = 0; i < drawn.size(); i += (std::max<std::size_t>)(1, drawn.size() / 256))
@@ -227,9 +228,7 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
     if(!std::isnan(level.residuals[k]) && !std::isnan(next.residuals[k]))
       sample_noise.push_back(noise_of_fits(level.residuals[k], next.residuals[k]));
   noise.level = median(sample_noise);
-  // a mesh's vertex noise, if larger: points drawn on a face interpolate its
-  // vertices' noise, by 1/sqrt(2) on average
-  noise.level = (std::max)(noise.level, vertex_level / std::sqrt(2.));
+  noise.level = (std::max)(noise.level, least_level);
   // the part of a fit's curvature error that is noise (the rest is the
   // shape's, the same on symmetric parts)
   auto curvature_noise = [&](const Level& l) {
@@ -302,10 +301,10 @@ double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const std::vect
 // degenerate in `result` (whose scale must be set), in drawing order.
 template <class ConcurrencyTag>
 void fit_frames(std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation, const Jet_tree& tree,
-                const Sampling_parameters& p, Sample_set& result, double vertex_level = 0.)
+                const Sampling_parameters& p, Sample_set& result, double least_level = 0.)
 {
   enum Status { KEPT, UMBILIC, FLAT, DEGENERATE };
-  result.noise = measure_noise<ConcurrencyTag>(drawn, orientation, tree, result.support.size(), p, result.scale, vertex_level);
+  result.noise = measure_noise<ConcurrencyTag>(drawn, orientation, tree, result.support.size(), p, result.scale, least_level);
   std::vector<int> status(drawn.size(), DEGENERATE);
   std::vector<std::size_t> indices(drawn.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
