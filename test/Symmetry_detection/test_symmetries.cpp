@@ -77,6 +77,19 @@ std::vector<SD::Symmetry> detect_points(const std::vector<Point_with_normal>& po
   return found;
 }
 
+// a scan of m without normals, as the program takes one: its vertices, with
+// normals estimated by jet fits on 18 neighbours (not oriented)
+const auto scan_maps = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                           .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+std::vector<Point_with_normal> with_estimated_normals(const Mesh& m)
+{
+  std::vector<Point_with_normal> points;
+  for(auto v : m.vertices())
+    points.emplace_back(m.point(v), CGAL::NULL_VECTOR);
+  CGAL::jet_estimate_normals<Par>(points, 18, scan_maps);
+  return points;
+}
+
 std::vector<Eigen::Matrix4d> matrices_of(const std::vector<SD::Symmetry>& found)
 {
   std::vector<Eigen::Matrix4d> matrices;
@@ -221,8 +234,7 @@ TEST(DetectSymmetries, PointSetOfSeparateCopiesWithEstimatedNormals)
   // point is oriented, outward (as the mesh's normal there), and the three
   // symmetries are found, as is and under a random similarity.
   const Copies_scene scene(41, random_placements(42, 3));
-  const auto np = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const auto& np = scan_maps;
   sd_test::Random rnd(57);
   for(int trial = 0; trial < 2; ++trial) {
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
@@ -230,10 +242,7 @@ TEST(DetectSymmetries, PointSetOfSeparateCopiesWithEstimatedNormals)
                                                                rnd.in_ball(100. * 12.));
     const std::vector<Point_with_normal> scan = scan_of(sd_test::transformed(scene.mesh, F));
     std::map<sd_test::K::Point_3, sd_test::K::Vector_3> outward(scan.begin(), scan.end());
-    std::vector<Point_with_normal> points;
-    for(const Point_with_normal& p : scan)
-      points.emplace_back(p.first, CGAL::NULL_VECTOR);
-    CGAL::jet_estimate_normals<Par>(points, 18, np);
+    std::vector<Point_with_normal> points = with_estimated_normals(sd_test::transformed(scene.mesh, F));
     std::vector<Point_with_normal> by_mst = points;
     EXPECT_LT(std::distance(by_mst.begin(), CGAL::mst_orient_normals(by_mst, 18, np)), std::ptrdiff_t(points.size() / 2));
     std::vector<Point_with_normal> in_sequence = points;
@@ -726,19 +735,14 @@ TEST(DetectSymmetriesUnderNoise, ScanOfGearAtAQuarterEdge)
   // samples see its teeth and measured no noise, and no rotation was found;
   // measured at the points as at a mesh's vertices, 7 of its 9 at least
   const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.25, 7);
-  const auto np = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
   sd_test::Random rnd(112);
   for(int trial = 0; trial < 2; ++trial) {
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
                                          : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
                                                                rnd.in_ball(100.));
     const sd_test::Scene scene = noisy.transformed_by(F);
-    std::vector<Point_with_normal> points;
-    for(auto v : vertices(scene.mesh))
-      points.emplace_back(scene.mesh.point(v), CGAL::NULL_VECTOR);
-    CGAL::jet_estimate_normals<Par>(points, 18, np);
-    points.erase(SD::orient_normals_per_component<Par>(points, 18, np), points.end());
+    std::vector<Point_with_normal> points = with_estimated_normals(scene.mesh);
+    points.erase(SD::orient_normals_per_component<Par>(points, 18, scan_maps), points.end());
     const sd_test::Score score = sd_test::score(matrices_of(detect_points(points)), scene);
     EXPECT_GE(score.recall(), 7. / 9. - 1e-9) << "trial " << trial;
   }
