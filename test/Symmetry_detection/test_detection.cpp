@@ -6,6 +6,7 @@
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
+#include <CGAL/Symmetry_detection/internal/surface_components.h>
 
 #include "ground_truth.h"
 #include "scenes.h"
@@ -750,6 +751,61 @@ TEST(SurfaceIndex, QueriesAgreeWithBruteForceOnFacesOfManySizes)
     }
   }
   EXPECT_GT(far_beyond, far / 2);
+}
+
+TEST(SurfaceIndex, NearFaceSeesTheSurfaceAcrossLongTriangles)
+{
+  // the unit square as a fan of 40 slivers from one corner: near that
+  // corner the nearest centroids are 0.4 to 0.6 away, on triangles the
+  // points are not over, as on the long triangles of a coarse CAD mesh
+  typedef sd_test::K::Point_3 P;
+  Mesh fan;
+  const auto apex = fan.add_vertex(P(0, 0, 0));
+  std::vector<Mesh::Vertex_index> rim;
+  for(int i = 0; i <= 20; ++i)
+    rim.push_back(fan.add_vertex(P(1, i / 20., 0)));
+  for(int i = 19; i >= 0; --i)
+    rim.push_back(fan.add_vertex(P(i / 20., 1, 0)));
+  for(std::size_t k = 0; k + 1 < rim.size(); ++k)
+    fan.add_face(apex, rim[k], rim[k + 1]);
+  const SD::internal::Surface_index surface(fan, get(CGAL::vertex_point, fan));
+  const double bound = 0.01;
+  sd_test::Random rnd(5);
+  for(int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d on(rnd.uniform(0., 1.), rnd.uniform(0., 1.), 0.);
+    const auto hit = surface.near_face(on, bound);
+    ASSERT_LE(hit.first, bound) << "point " << on.transpose();
+    const Eigen::Vector3d above = on + Eigen::Vector3d(0, 0, 2. * bound);
+    ASSERT_GT(surface.near_face(above, bound).first, bound) << "point " << above.transpose();
+  }
+  // a point beyond the square's corner is as far as that corner
+  EXPECT_NEAR(surface.near_face(Eigen::Vector3d(-0.3, -0.4, 0.), 0.6).first, 0.5, 1e-12);
+}
+
+TEST(SurfaceComponents, PartsThatNoSeedReachesJoinWhenTheyMapAsAWhole)
+{
+  // a blob, its mirror image through the plane x = 1.8, and a copy of the
+  // blob above them: the reflection maps the first two onto each other, not
+  // the third, and growing from a face of the first reaches neither
+  const Mesh shape = sd_test::blob(3);
+  Eigen::Matrix4d reflection = Eigen::Matrix4d::Identity();
+  reflection(0, 0) = -1.;
+  reflection(0, 3) = 3.6;
+  Mesh scene = shape, mirrored = sd_test::transformed(shape, reflection);
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(mirrored);
+  scene.join(mirrored);
+  scene.join(sd_test::transformed(shape, sd_test::translation(Eigen::Vector3d(0., 0., 5.))));
+  const SD::internal::Surface_index surface(scene, get(CGAL::vertex_point, scene));
+  const SD::internal::Surface_components components(surface);
+  ASSERT_EQ(components.size(), 3u);
+  const double tolerance = 0.01, third = surface.total_area() / 3.;
+  std::vector<std::size_t> region = SD::internal::grow_region(surface, reflection, {0}, tolerance);
+  ASSERT_NEAR(SD::internal::area_of(surface, region), third, 0.01 * third);
+  SD::internal::add_unreached_components(surface, components, reflection, region, tolerance);
+  EXPECT_NEAR(SD::internal::area_of(surface, region), 2. * third, 0.02 * third);
+  EXPECT_TRUE(std::is_sorted(region.begin(), region.end()));
+  const std::size_t first_of_third = 2 * shape.number_of_faces();
+  EXPECT_TRUE(std::none_of(region.begin(), region.end(), [&](std::size_t f) { return f >= first_of_third; }));
 }
 
 TEST(SurfaceCells, CoverTheSurfaceOnceAndResolveRegionsLikeTheFineGrowth)

@@ -891,6 +891,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Cgal_mesh_case{"triceratops.off", "Cs"}, Cgal_mesh_case{"cow.off", "Cs"},
                       Cgal_mesh_case{"camel.off", "Cs"}, Cgal_mesh_case{"homer.off", "Cs"},
                       Cgal_mesh_case{"anchor.off", "Cs"},
+                      // a CAD model of 122 separate patches, long triangles, unevenly mirrored
+                      Cgal_mesh_case{"boeing.off", "Cs"},
                       // flat, open and coarse: no sample survives pruning on the first
                       // three, and only the boundary tells their near-symmetries apart
                       Cgal_mesh_case{"plane.off", "D4h"}, Cgal_mesh_case{"quad.off", "D4h"},

@@ -13,6 +13,7 @@
 #include <CGAL/Symmetry_detection/internal/compose_symmetries.h>
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
+#include <CGAL/Symmetry_detection/internal/surface_components.h>
 
 #include <CGAL/for_each.h>
 
@@ -111,6 +112,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
 
   // whether the noise sets the tolerance (the surface is then the denoised one)
   const bool noisy = noise_sets_tolerance(samples);
+  const Surface_components components(surface);
   // A mode: its region grown from the faces of its votes' sources (targets
   // for votes of T^-1), T refined on it and the region regrown, twice. Under
   // noise the weak motions (the tilt of a gear's axis) take more steps to
@@ -138,6 +140,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
     // corrections of slides the votes and the refinement leave in (gears)
     drop_axial_slide(surface, T, region, seeds, tolerance, samples.scale, !rigid_only);
     fix_weak_slide(surface, T, region, seeds, probes_faces, tolerance, !rigid_only);
+    add_unreached_components(surface, components, T, region, tolerance);
     s.votes = cluster.members.size();
     return context.measure(T, region, s);
   };

@@ -139,6 +139,9 @@ public:
             m_centroid_grid = Point_grid(m_centroids, size, 64);
           if(m_max_area > 0)
             m_occupancy = Point_grid(m_centroids, 2. * std::sqrt(m_max_area));
+          for(std::size_t f = 0; f < m_centroids.size(); ++f)
+            for(const Eigen::Vector3d& q : corners(f))
+              m_reach = (std::max)(m_reach, (q - m_centroids[f]).norm());
         });
   }
 
@@ -213,15 +216,28 @@ public:
   // the face whose centroid is nearest to p, and the distance from p to its
   // plane: the distance to the surface up to O(h^2 k) for faces of size h, at
   // a fraction of the cost of an exact closest-point query. A face of area A
-  // whose centroid is d away gives at least sqrt(max(0, d^2 - A)).
-  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p) const
+  // whose centroid is d away gives at least sqrt(max(0, d^2 - A)). Beyond
+  // that face (an edge, or the long triangles of a coarse CAD mesh, where the
+  // nearest centroid may be another triangle's), the centroid's distance,
+  // which bounds the surface's from above, unless it exceeds `bound` while
+  // the surface may be within it (the centroid's distance less the faces'
+  // reach bounds it from below): then the distance to the surface
+  // (closest()). The centroid's alone failed 7% of the area of CGAL's
+  // boeing.off under its exact mirror.
+  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
+                                           double bound = std::numeric_limits<double>::infinity()) const
   {
     double d2;
     const std::size_t f = nearest_centroid(p, d2);
     const double along = (p - m_centroids[f]).dot(m_normals[f]);
     const double across2 = (std::max)(0., d2 - along * along);
-    // beyond the face (a coarse mesh, or an edge): the centroid distance bounds it
-    return {across2 <= m_areas[f] ? std::abs(along) : std::sqrt(d2), f};
+    if(across2 <= m_areas[f])
+      return {std::abs(along), f};
+    const double d = std::sqrt(d2);
+    if(d <= bound || d - m_reach > bound)
+      return {d, f};
+    const auto hit = closest(p);
+    return {(hit.first - p).norm(), hit.second};
   }
 
   template <class F>
@@ -334,6 +350,7 @@ private:
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
   double m_total_area = 0, m_max_area = 0;
+  double m_reach = 0; // the largest distance from a face's (smoothed) centroid to its corners
   double m_denoise_radius = 0; // 0: the surface is its faces
 };
 
@@ -438,7 +455,8 @@ public:
     return {across2 <= m_areas[f] ? Eigen::Vector3d(p - along * m_normals[f]) : m_points[f], f};
   }
 
-  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p) const
+  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
+                                           double = std::numeric_limits<double>::infinity()) const
   {
     const auto hit = closest(p);
     return {(hit.first - p).norm(), hit.second};
@@ -478,7 +496,7 @@ bool maps_onto(const Surface& surface, const Eigen::Matrix4d& T, const Eigen::Ma
   const Eigen::Vector3d c = surface.centroid(f), q = (T * c.homogeneous()).head<3>();
   if(surface.beyond(q, tolerance))
     return false;
-  const auto hit = surface.near_face(q);
+  const auto hit = surface.near_face(q, tolerance);
   return hit.first <= tolerance && (normal_map * surface.normal(f)).normalized().dot(surface.normal(hit.second)) > 0.5;
 }
 

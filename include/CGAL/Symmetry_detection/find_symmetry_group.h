@@ -195,7 +195,7 @@ struct Group_context
   double capped_error(const Eigen::Matrix4d& T, std::size_t f) const
   {
     const Eigen::Vector3d q = (T * surface.centroid(f).homogeneous()).template head<3>();
-    return surface.beyond(q, tolerance) ? tolerance : (std::min)(tolerance, surface.near_face(q).first);
+    return surface.beyond(q, tolerance) ? tolerance : (std::min)(tolerance, surface.near_face(q, tolerance).first);
   }
 
   // the mean distance from the probes mapped by T to the surface, each

@@ -31,7 +31,7 @@ std::vector<std::size_t> image_faces(const Surface& surface, const Symmetry& s, 
   image.reserve(s.region_faces.size());
   for(std::size_t f : s.region_faces) {
     const Eigen::Vector3d c = surface.centroid(f);
-    const auto hit = surface.near_face((s.matrix * c.homogeneous()).head<3>());
+    const auto hit = surface.near_face((s.matrix * c.homogeneous()).head<3>(), tolerance);
     if(hit.first <= tolerance)
       image.push_back(hit.second);
   }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <utility>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -61,9 +62,10 @@ public:
     return {hit.first, m_cell[hit.second]};
   }
 
-  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p) const
+  std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
+                                           double bound = std::numeric_limits<double>::infinity()) const
   {
-    const auto hit = m_fine.near_face(p);
+    const auto hit = m_fine.near_face(p, bound);
     return {hit.first, m_cell[hit.second]};
   }
   // that of the fine surface, whose elements near_face() sees
