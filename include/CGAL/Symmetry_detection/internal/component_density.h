@@ -8,11 +8,12 @@
 
 #include <Eigen/Core>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -32,20 +33,14 @@ constexpr double maximum_density_boost = 4.;
 inline std::vector<std::size_t> triangle_components(const Corner_positions& positions)
 {
   const std::size_t n = positions.id.size() / 3;
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
-    while(parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  boost::disjoint_sets_with_storage<> sets(n);
   for(std::size_t i = 0; i < positions.size(); ++i)
     for(std::size_t r = positions.start[i] + 1; r < positions.start[i + 1]; ++r)
-      parent[find(positions.corner[r] / 3)] = find(positions.corner[r - 1] / 3);
+      sets.union_set(positions.corner[r] / 3, positions.corner[r - 1] / 3);
   std::vector<std::size_t> component(n), number(n, n);
   std::size_t count = 0;
   for(std::size_t t = 0; t < n; ++t) {
-    const std::size_t root = find(t);
+    const std::size_t root = sets.find_set(t);
     if(number[root] == n)
       number[root] = count++;
     component[t] = number[root];

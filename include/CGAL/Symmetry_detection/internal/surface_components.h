@@ -8,9 +8,10 @@
 
 #include <Eigen/Core>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <cstddef>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -32,23 +33,13 @@ public:
   explicit Surface_components(const Surface& surface)
   {
     const std::size_t n = surface.number_of_faces();
-    std::vector<std::size_t> parent(n);
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto find = [&](std::size_t x) {
-      while(parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    boost::disjoint_sets_with_storage<> sets(n);
     for(std::size_t f = 0; f < n; ++f)
-      surface.for_each_neighbor(f, [&](std::size_t g) {
-        const std::size_t a = find(f), b = find(g);
-        if(a != b)
-          parent[(std::max)(a, b)] = (std::min)(a, b);
-      });
+      surface.for_each_neighbor(f, [&](std::size_t g) { sets.union_set(f, g); });
     m_component.assign(n, 0);
     std::vector<std::size_t> number(n, none);
     for(std::size_t f = 0; f < n; ++f) {
-      std::size_t& c = number[find(f)];
+      std::size_t& c = number[sets.find_set(f)];
       if(c == none) {
         c = m_elements.size();
         m_elements.emplace_back();
