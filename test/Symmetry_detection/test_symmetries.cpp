@@ -171,9 +171,7 @@ TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
   const Copies_scene scene = scaled_copies();
   sd_test::Random rnd(45);
   for(int trial = 0; trial < 6; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
-                                                               rnd.in_ball(100. * 12.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 3., 100. * 12.);
     const auto found = detect(sd_test::transformed(scene.mesh, F));
     expect_top_results_are(found, scene, F, 0.005);
     expect_top_scales_are(found, scene, "trial " + std::to_string(trial));
@@ -195,9 +193,7 @@ TEST(DetectSymmetries, CopiesUpToSixteenTimesApartInSizeAreSimilarities)
     }
     const Copies_scene scene(41 + scene_id, placements);
     for(int trial = 0; trial < 2; ++trial) {
-      const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                           : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                                 rnd.in_ball(100. * 12.));
+      const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100. * 12.);
       const auto found = detect(sd_test::transformed(scene.mesh, F), scene_id);
       expect_top_results_are(found, scene, F, 0.005);
       expect_top_scales_are(found, scene, "scene " + std::to_string(scene_id) + ", trial " + std::to_string(trial));
@@ -212,9 +208,7 @@ TEST(DetectSymmetries, PointSetOfThreeCopiesUnderRandomSimilarities)
   const Copies_scene scene(41, random_placements(42, 3));
   sd_test::Random rnd(55);
   for(int trial = 0; trial < 3; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
-                                                               rnd.in_ball(100. * 12.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 3., 100. * 12.);
     const std::vector<Point_with_normal> points = scan_of(sd_test::transformed(scene.mesh, F));
     const std::vector<SD::Symmetry> found = detect_points(points);
     expect_top_results_are(found, scene, F, 0.005);
@@ -237,9 +231,7 @@ TEST(DetectSymmetries, PointSetOfSeparateCopiesWithEstimatedNormals)
   const auto& np = scan_maps;
   sd_test::Random rnd(57);
   for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-3, 3)), rnd.rotation(),
-                                                               rnd.in_ball(100. * 12.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 3., 100. * 12.);
     const std::vector<Point_with_normal> scan = scan_of(sd_test::transformed(scene.mesh, F));
     std::map<sd_test::K::Point_3, sd_test::K::Vector_3> outward(scan.begin(), scan.end());
     std::vector<Point_with_normal> points = with_estimated_normals(sd_test::transformed(scene.mesh, F));
@@ -313,9 +305,7 @@ TEST(DetectSymmetries, MirrorPlaneNormalToTheLeastPrincipalAxisIsTheTopResult)
   sd_test::Random rnd(50);
   const Mesh shape = sd_test::bilateral_blob(51);
   for(int trial = 0; trial < 3; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                               rnd.in_ball(100.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const Eigen::Matrix3d R = F.topLeftCorner<3, 3>() / std::cbrt(F.topLeftCorner<3, 3>().determinant());
     const Mesh moved = sd_test::transformed(shape, F);
     const auto found = detect(moved);
@@ -520,9 +510,7 @@ void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
   for(int trial = 0; trial < 3; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                               rnd.in_ball(100.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh)), scene);
     EXPECT_GE(score.recall(), recall) << edges << " edges of noise, trial " << trial << ": " << score.found << " of "
@@ -590,9 +578,7 @@ std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(c
   sd_test::Random rnd(seed);
   std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> out;
   for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                               rnd.in_ball(100.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     std::vector<SD::Symmetry> found;
     SD::Detection_statistics stats;
@@ -678,9 +664,7 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
       sd_test::copies_scene(sd_test::blob(41), random_placements(42, 3)).with_noise(0.5, 110);
   sd_test::Random rnd(111);
   for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                               rnd.in_ball(100.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     const std::vector<SD::Symmetry> found = detect_points(scan_of(scene.mesh));
     const sd_test::Score score = sd_test::score(matrices_of(found), scene);
@@ -701,9 +685,7 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
   const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.5, 110);
   sd_test::Random rnd(111);
   for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                               rnd.in_ball(100.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const Eigen::Vector3d axis = F.topLeftCorner<3, 3>().col(2).normalized();
     const std::vector<SD::Symmetry> found = detect_points(scan_of(noisy.transformed_by(F).mesh));
     std::vector<double> errors;
@@ -737,9 +719,7 @@ TEST(DetectSymmetriesUnderNoise, ScanOfGearAtAQuarterEdge)
   const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.25, 7);
   sd_test::Random rnd(112);
   for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(std::pow(10., rnd.uniform(-2, 2)), rnd.rotation(),
-                                                               rnd.in_ball(100.));
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     std::vector<Point_with_normal> points = with_estimated_normals(scene.mesh);
     points.erase(SD::orient_normals_per_component<Par>(points, 18, scan_maps), points.end());

@@ -46,6 +46,15 @@ inline Eigen::Matrix4d similarity(double w, const Eigen::Matrix3d& R, const Eige
 
 inline Eigen::Matrix4d rigid(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) { return similarity(1, R, t); }
 
+// The placement of an invariance test's trial: the identity first, then
+// random similarities, of scale 10^u for u uniform in [-decades, decades],
+// a random rotation and a translation within `reach`.
+inline Eigen::Matrix4d trial_placement(Random& rnd, int trial, double decades, double reach)
+{
+  return trial == 0 ? Eigen::Matrix4d::Identity()
+                    : similarity(std::pow(10., rnd.uniform(-decades, decades)), rnd.rotation(), rnd.in_ball(reach));
+}
+
 } // namespace sd_test
 
 #endif
