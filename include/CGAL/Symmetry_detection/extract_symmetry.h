@@ -222,8 +222,8 @@ public:
   // which bounds the surface's from above, unless it exceeds `bound` while
   // the surface may be within it (the centroid's distance less the faces'
   // reach bounds it from below): then the distance to the surface
-  // (closest()). The centroid's alone failed 7% of the area of CGAL's
-  // boeing.off under its exact mirror.
+  // (closest()). The centroid's alone failed 7% of the probes of CGAL's
+  // boeing.off under its exact mirror, at 1% of its scale.
   std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
                                            double bound = std::numeric_limits<double>::infinity()) const
   {

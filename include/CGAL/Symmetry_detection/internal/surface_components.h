@@ -64,9 +64,9 @@ private:
 // reach, when they are at least half of its area: growing follows the
 // surface's connections, so the separate patches of a CAD model that no vote
 // landed on (CGAL's boeing.off, 122 of them, whose mirror plane then mapped
-// 77% of the area, all of it mapping) stayed out; a component must map as a
-// whole, so that a few elements that happen to land on the surface do not
-// join. Each component is first tested on at most 8 of its elements, evenly
+// 85% of the area, at the global threshold, all of it mapping) stayed out;
+// a component must map as a whole, so that a few elements that happen to
+// land on the surface do not join. Each component is first tested on at most 8 of its elements, evenly
 // strided, of which half must map: the components of other copies, which T
 // moves off the surface, cost a few tests each.
 template <class Surface>
