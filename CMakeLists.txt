@@ -57,6 +57,15 @@ elseif(NOT EXISTS "${CGAL_DATA_ARCHIVE}")
                   "tests on real meshes will fail.")
 endif()
 
+# Sanitizers for the package's own programs (tests, examples, benchmarks),
+# e.g. -DSYMMETRY_DETECTION_SANITIZE=address,undefined: any report aborts
+# the program (no recovery), so a test that triggers one fails.
+set(SYMMETRY_DETECTION_SANITIZE "" CACHE STRING
+    "Comma-separated -fsanitize= list for the package's programs (e.g. address,undefined); empty: none")
+if(SYMMETRY_DETECTION_SANITIZE AND NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  message(FATAL_ERROR "SYMMETRY_DETECTION_SANITIZE needs GCC or Clang")
+endif()
+
 # Common settings of the package's own programs.
 function(sd_program target)
   target_link_libraries(${target} PRIVATE CGAL::Symmetry_detection)
@@ -66,6 +75,16 @@ function(sd_program target)
   endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endif()
+  if(SYMMETRY_DETECTION_SANITIZE)
+    set(flags -fsanitize=${SYMMETRY_DETECTION_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_compile_options(${target} PRIVATE ${flags})
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC's flow analysis under the sanitizers' instrumentation warns on
+      # CGAL's named-parameter defaults (false positives)
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
+    target_link_options(${target} PRIVATE ${flags})
   endif()
 endfunction()
 
@@ -103,4 +122,10 @@ if(DOXYGEN_FOUND)
              COMMAND ${DOXYGEN_EXECUTABLE} ${SD_DOC_OUTPUT}/Doxyfile
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
+endif()
+
+# ---- what scripts/test_sanitized.sh builds: the quick tests and the program
+if(SYMMETRY_DETECTION_SANITIZE AND SYMMETRY_DETECTION_BUILD_TESTS AND SYMMETRY_DETECTION_BUILD_EXAMPLES)
+  add_custom_target(sanitized_checks)
+  add_dependencies(sanitized_checks test_lie_algebra test_detection detect_symmetries)
 endif()
