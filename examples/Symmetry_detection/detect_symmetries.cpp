@@ -14,6 +14,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/IO/read_points.h>
@@ -33,10 +34,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <utility>
 #include <array>
 #include <cctype>
 #include <random>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -71,13 +74,18 @@ bool isatty_stderr() { return ::isatty(2) == 1; }
   std::exit(1);
 }
 
+// The whole of `text` as a non-negative integer of at most `largest` (the
+// stream alone would wrap "-5" to a huge unsigned value).
 template <class T>
-T number(const std::string& flag, const char* text)
+T number(const std::string& flag, const char* text, T largest = (std::numeric_limits<T>::max)())
 {
-  std::istringstream in(text ? text : "");
+  const std::string digits = text ? text : "";
+  std::istringstream in(digits);
   T value;
-  if(!(in >> value) || !in.eof())
-    fail("option " + flag + " needs a non-negative number");
+  if(digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || !(in >> value) || !in.eof())
+    fail("option " + flag + " needs a non-negative integer");
+  if(value > largest)
+    fail("option " + flag + " must be at most " + std::to_string(largest));
   return value;
 }
 
@@ -94,10 +102,10 @@ Options parse(int argc, char** argv)
       o.json = v;
     } else if(a == "--seed")
       o.seed = number<unsigned>(a, next());
-    else if(a == "--samples")
-      o.samples = number<std::size_t>(a, next());
-    else if(a == "--threads")
-      o.threads = number<int>(a, next());
+    else if(a == "--samples") // pairing is quadratic in them: 10,000 took 39 s on an 89k-face mesh
+      o.samples = number<std::size_t>(a, next(), 100000);
+    else if(a == "--threads") // 0: as many as the machine has
+      o.threads = number<int>(a, next(), 1024);
     else if(a == "--no-reflections")
       o.reflections = false;
     else if(a == "--no-orbits")
@@ -268,6 +276,27 @@ void read_input(const std::string& path, Mesh& mesh, Point_set& points, bool qui
     fail("cannot triangulate the faces of " + path);
 }
 
+// The input's extent must leave room for the fourth powers of its lengths
+// (squared areas) in double precision: a diagonal of 1e-80 or 1e80 makes
+// them underflow or overflow (the library then sees a surface of zero or
+// infinite area), and a fine tessellation of it sooner. A diagonal of 0
+// (one point) is the library's to reject.
+void check_extent(const std::string& path, const Mesh& mesh, const Point_set& points)
+{
+  CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  for(const Point_with_normal& p : points)
+    box += p.first.bbox();
+  const Eigen::Vector3d extent(box.x_span(), box.y_span(), box.z_span());
+  const double largest = extent.maxCoeff(); // scaled, so that 1e200 does not overflow
+  const double diagonal = largest > 0 ? largest * (extent / largest).norm() : 0.;
+  if(diagonal > 0 && !(diagonal >= 1e-50 && diagonal <= 1e50)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", diagonal);
+    fail(path + " spans " + text + " (bounding-box diagonal), outside [1e-50, 1e50]: "
+         "its squared areas would underflow or overflow in double precision; rescale it");
+  }
+}
+
 // ---- JSON ---------------------------------------------------------------------
 
 std::string num(double x)
@@ -326,6 +355,7 @@ int main(int argc, char** argv)
       mesh = default_scene();
     } else {
       read_input(path, mesh, points, options.quiet);
+      check_extent(path, mesh, points);
     }
 
     int threads = options.threads > 0 ? options.threads
@@ -554,6 +584,8 @@ int main(int argc, char** argv)
         fail("cannot write " + options.json);
       }
     }
+  } catch(const std::bad_alloc&) {
+    fail("out of memory (fewer --samples need less)");
   } catch(const std::exception& e) {
     fail(e.what());
   }
