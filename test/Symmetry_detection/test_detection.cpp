@@ -116,6 +116,28 @@ TEST(SampleSurface, CovariantUnderSimilarities)
   }
 }
 
+TEST(SampleSurface, ExactPlanarPartsAreExactWhereverPlaced)
+{
+  // A flat-faced part's fits are exact up to rounding, which depends on the
+  // placement: whatever it is, the noise is 0 and the fits keep their
+  // smallest neighbourhood, so the same samples are kept (before, a
+  // cube's fits took 64 or 256 points, and 483 or 887 samples, as placed).
+  for(const Mesh& m : {sd_test::bracket(3., 0.5, 2.), sd_test::prism({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, 2.)}) {
+    sd_test::Random rnd(8);
+    std::size_t kept = 0;
+    for(int trial = 0; trial < 6; ++trial) {
+      const Eigen::Matrix4d A = sd_test::trial_placement(rnd, trial, 3., 1e3);
+      const SD::Sample_set b = SD::sample_surface(sd_test::transformed(m, A), SDP::random_seed(4).number_of_samples(400));
+      EXPECT_EQ(b.noise.level, 0.) << "trial " << trial;
+      EXPECT_EQ(b.noise.number_of_neighbors, SDP::defaults::number_of_neighbors) << "trial " << trial;
+      EXPECT_EQ(b.noise.curvature_error, 0.) << "trial " << trial;
+      if(trial == 0)
+        kept = b.samples.size();
+      EXPECT_EQ(b.samples.size(), kept) << "trial " << trial;
+    }
+  }
+}
+
 TEST(SampleSurface, SmallerComponentsAreSampledDenser)
 {
   // a torus and copies at half and a tenth of its size: per area, the half

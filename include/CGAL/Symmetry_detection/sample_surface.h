@@ -161,6 +161,10 @@ principal directions are unreliable.
   residual stays the noise's (a residual that grows by half over a doubling
   is a feature, which a larger fit would blur). On a clean mesh nothing
   changes; the neighbourhood used is `Sample_set::Noise::number_of_neighbors`.
+  A residual within the rounding of the coordinates (\f$ 10^{-12} \f$ of
+  them) is 0, so that the planar parts of a CAD model are exact wherever it
+  is placed: comparing residuals of \f$ 10^{-17} \f$ would make the
+  neighbourhood depend on the placement.
   The same test on jet fits to the mesh's vertices (for at most 256 of
   them, on their nearest vertices, where those lie within 20% of the scale)
   gives the level if it is larger (divided

@@ -86,6 +86,17 @@ struct Jet_fit
   double curvature_error() const { return 8. * residual / (radius2 * std::sqrt(double(n))); }
 };
 
+// A fit's residual, 0 when it is within the rounding of coordinates of
+// magnitude `magnitude` (1e-12 of them): an exactly planar part fits with a
+// residual of about 1e-17 of its coordinates, and comparing such residuals
+// (is one a quarter, a half larger?) is a coin flip that the input's
+// placement decides. A cube took 64 or 256 points per fit, and 483 or 887
+// samples, depending on where it was.
+inline double exact_if_rounding(double residual, double magnitude)
+{
+  return residual <= 1e-12 * magnitude ? 0. : residual;
+}
+
 inline Jet_fit fit_jet(const Sample& drawn, const Eigen::Vector3d& orientation, const Jet_tree& tree, std::size_t n,
                        const Sampling_parameters& p)
 {
@@ -131,7 +142,7 @@ inline Jet_fit fit_jet(const Sample& drawn, const Eigen::Vector3d& orientation, 
     sum += std::pow(v.dot(s.normal) - 0.5 * (s.k_max * x * x + s.k_min * y * y), 2);
   }
   const double dof = (std::max)(1., double(points.size()) - double(p.min_points()));
-  fit.residual = std::sqrt(sum / dof);
+  fit.residual = exact_if_rounding(std::sqrt(sum / dof), s.point.cwiseAbs().maxCoeff() + std::sqrt(fit.radius2));
   fit.ok = true;
   return fit;
 }
@@ -169,7 +180,8 @@ inline double noise_of_fits(double residual_n, double residual_2n)
 // and 1/32 of the support) while the median curvature error of a fit,
 // relative to its curvature, exceeds 5%, and the median residual stays that
 // of noise: one that grows by half over a doubling is the shape departing
-// from a quadric (a tooth, a crease), which a larger fit would blur.
+// from a quadric (a tooth, a crease), which a larger fit would blur, and
+// one of 0 is an exact surface (see exact_if_rounding()).
 // Both are functions of the surface, not of its placement or scale.
 // The fits are independent: parallel when `ConcurrencyTag` asks.
 template <class ConcurrencyTag>
@@ -236,7 +248,9 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
   };
   noise.number_of_neighbors = p.n_neighbors;
   noise.curvature_error = curvature_noise(level);
-  while(level.ok && level.relative > 0.05 && next.n <= largest) {
+  // (an exact median fit, 0, has no noise to average out: flat parts of a
+  // CAD model keep the smallest fits)
+  while(level.ok && level.residual > 0 && level.relative > 0.05 && next.n <= largest) {
     if(!next.ok || next.residual > 1.5 * level.residual)
       break;
     level = std::move(next);
