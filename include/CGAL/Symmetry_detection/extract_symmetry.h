@@ -16,7 +16,6 @@
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/squared_distance_3.h>
 #include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
@@ -138,11 +137,11 @@ public:
           const double size = 2. * std::sqrt(typical_area());
           if(size > 0)
             m_centroid_grid = Point_grid(m_centroids, size, 64);
+          if(m_max_area > 0)
+            m_occupancy = Point_grid(m_centroids, 2. * std::sqrt(m_max_area));
           for(std::size_t f = 0; f < m_centroids.size(); ++f)
             for(const Eigen::Vector3d& q : corners(f))
               m_reach = (std::max)(m_reach, (q - m_centroids[f]).norm());
-          if(margin() > 0)
-            m_occupancy = Point_grid(m_centroids, 2. * margin());
         });
   }
 
@@ -205,47 +204,38 @@ public:
   }
 
   // Whether near_face(p) is surely beyond `bound`: no centroid is within
-  // bound + margin() of p (see near_face()). Most points that a
-  // transformation maps off the surface are far from it, and the occupancy
-  // of coarse cells tells it without a tree query.
+  // sqrt(bound^2 + A) of p (A the largest area; see near_face()). Most
+  // points that a transformation maps off the surface are far from it,
+  // and the occupancy of coarse cells tells it without a tree query.
   bool beyond(const Eigen::Vector3d& p, double bound) const
   {
-    return margin() > 0 && m_occupancy.cell_size() >= bound + margin() && m_occupancy.empty_within_cell_size(p);
+    return m_max_area > 0 && CGAL::square(m_occupancy.cell_size()) >= CGAL::square(bound) + m_max_area &&
+           m_occupancy.empty_within_cell_size(p);
   }
 
-  // the distance from p to the surface near the face whose centroid is
-  // nearest to p, and that face: at a fraction of the cost of an exact
-  // closest-point query, exact where p lies over that face or one of its
-  // neighbours, never below the distance to the surface (the faces' planes
-  // alone answered 0 beyond the edge of a large triangle, where a CAD part
-  // turns or ends: CGAL's u.off claimed 47% of its area under a
-  // rotoreflection that maps 35%). Elsewhere (long triangles, whose nearest
-  // centroid may be another triangle's), the distance to these faces, which
-  // bounds the surface's from above, unless it exceeds `bound` while the
-  // surface may be within it (the centroid's distance less the faces'
+  // the face whose centroid is nearest to p, and the distance from p to its
+  // plane: the distance to the surface up to O(h^2 k) for faces of size h, at
+  // a fraction of the cost of an exact closest-point query. A face of area A
+  // whose centroid is d away gives at least sqrt(max(0, d^2 - A)). Beyond
+  // that face (an edge, or the long triangles of a coarse CAD mesh, where the
+  // nearest centroid may be another triangle's), the centroid's distance,
+  // which bounds the surface's from above, unless it exceeds `bound` while
+  // the surface may be within it (the centroid's distance less the faces'
   // reach bounds it from below): then the distance to the surface
   // (closest()). The centroid's alone failed 7% of the probes of CGAL's
-  // boeing.off under its exact mirror, at 1% of its scale. A denoised
-  // surface is its smoothed planes (near_smoothed_plane()).
+  // boeing.off under its exact mirror, at 1% of its scale.
   std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
                                            double bound = std::numeric_limits<double>::infinity()) const
   {
     double d2;
     const std::size_t f = nearest_centroid(p, d2);
-    if(m_denoise_radius > 0)
-      return near_smoothed_plane(p, f, d2, bound);
-    double over;
-    if(over_face(p, f, over))
-      return {over, f};
-    std::pair<double, std::size_t> near(squared_distance_to_face(p, f), f);
-    for_each_neighbor(f, [&](std::size_t g) {
-      const double e2 = squared_distance_to_face(p, g);
-      if(e2 < near.first)
-        near = {e2, g};
-    });
-    near.first = std::sqrt(near.first);
-    if(near.first <= bound || std::sqrt(d2) - m_reach > bound)
-      return near;
+    const double along = (p - m_centroids[f]).dot(m_normals[f]);
+    const double across2 = (std::max)(0., d2 - along * along);
+    if(across2 <= m_areas[f])
+      return {std::abs(along), f};
+    const double d = std::sqrt(d2);
+    if(d <= bound || d - m_reach > bound)
+      return {d, f};
     const auto hit = closest(p);
     return {(hit.first - p).norm(), hit.second};
   }
@@ -285,48 +275,6 @@ private:
     }
   }
 
-  // whether p lies over face f (its projection on the face's plane is in
-  // the triangle), and then its distance to that plane
-  bool over_face(const Eigen::Vector3d& p, std::size_t f, double& distance) const
-  {
-    const std::array<Eigen::Vector3d, 3> c = corners(f);
-    const Eigen::Vector3d n = (c[1] - c[0]).cross(c[2] - c[0]);
-    for(int i = 0; i < 3; ++i)
-      if(n.dot((c[(i + 1) % 3] - c[i]).cross(p - c[i])) < 0)
-        return false;
-    const double norm = n.norm();
-    if(!(norm > 0))
-      return false;
-    distance = std::abs(n.dot(p - c[0])) / norm;
-    return true;
-  }
-
-  double squared_distance_to_face(const Eigen::Vector3d& p, std::size_t f) const
-  {
-    const std::array<Eigen::Vector3d, 3> c = corners(f);
-    const auto point = [](const Eigen::Vector3d& q) { return Kernel::Point_3(q.x(), q.y(), q.z()); };
-    return CGAL::squared_distance(point(p), Kernel::Triangle_3(point(c[0]), point(c[1]), point(c[2])));
-  }
-
-  // near_face() on a denoised surface: the distance from p to the smoothed
-  // plane of face f (its smoothed centroid d2 away) where p lies within that
-  // face's area of the centroid; a face of area A whose centroid is d away
-  // gives at least sqrt(max(0, d^2 - A)). Beyond it, the centroid's distance
-  // or, as for the faces, the surface's (closest()).
-  std::pair<double, std::size_t> near_smoothed_plane(const Eigen::Vector3d& p, std::size_t f, double d2,
-                                                     double bound) const
-  {
-    const double along = (p - m_centroids[f]).dot(m_normals[f]);
-    const double across2 = (std::max)(0., d2 - along * along);
-    if(across2 <= m_areas[f])
-      return {std::abs(along), f};
-    const double d = std::sqrt(d2);
-    if(d <= bound || d - m_reach > bound)
-      return {d, f};
-    const auto hit = closest(p);
-    return {(hit.first - p).norm(), hit.second};
-  }
-
   // the corners of face f
   std::array<Eigen::Vector3d, 3> corners(std::size_t f) const
   {
@@ -338,12 +286,6 @@ private:
     }
     return p;
   }
-
-  // how far from every centroid a point that near_face() puts within a
-  // bound b may be, less b: the faces' reach (a point of the surface is that
-  // close to its face's centroid), or the square root of the largest area
-  // (a denoised surface's smoothed planes, sqrt(b^2 + A) <= b + sqrt(A))
-  double margin() const { return (std::max)(m_reach, std::sqrt(m_max_area)); }
 
   // each face's centroid, unit normal and area
   void add_faces()
@@ -403,7 +345,7 @@ private:
   Mesh m_mesh;
   Tree m_tree;
   Centroid_search::Tree m_centroid_tree;
-  Point_grid m_centroid_grid, m_occupancy; // cells of a few median faces, and of twice margin()
+  Point_grid m_centroid_grid, m_occupancy; // cells of a few median, and of twice the largest, faces
   Surface_boundary m_boundary;
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
