@@ -25,3 +25,6 @@ sd_benchmark(benchmark_groups)
 
 # similarities between copies of different sizes (ratios up to 16)
 sd_benchmark(benchmark_scales)
+
+# how soon a cancelled detection returns
+sd_benchmark(benchmark_cancellation)

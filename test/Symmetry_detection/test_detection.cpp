@@ -6,6 +6,7 @@
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/surface_components.h>
 
 #include "ground_truth.h"
@@ -20,10 +21,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <fstream>
 #include <limits>
 #include <numeric>
 #include <string>
+#include <thread>
 
 namespace SD = CGAL::Symmetry_detection;
 namespace SDP = CGAL::Symmetry_detection::parameters;
@@ -435,6 +439,34 @@ TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
       rotated.segment<3>(3) = R * s.log.segment<3>(3);
       ASSERT_LE((rotated - t.log).norm(), 1e-6 * (1 + s.log.norm())) << "mirrored " << s.mirrored;
     }
+  }
+}
+
+// A long or flat set has more cells along its long axes than a cube of its
+// volume: the cell size grows until the grid has at most 2^21 cells (a
+// fuzzed sliver asked for 10^16), and it stays exact.
+TEST(PairSamples, PointGridOfALongOrFlatSetHasBoundedCells)
+{
+  sd_test::Random rnd(36);
+  std::vector<Eigen::Vector3d> line, sheet;
+  for(int k = 0; k < 3000; ++k) {
+    line.push_back(Eigen::Vector3d(rnd.uniform(-1e12, 1e12), rnd.uniform(-1, 1), 0.));
+    sheet.push_back(Eigen::Vector3d(rnd.uniform(-1e7, 1e7), rnd.uniform(-1e7, 1e7), 0.));
+  }
+  for(const auto* points : {&line, &sheet}) {
+    const SD::internal::Point_grid grid(*points, 0.01);
+    Eigen::Vector3d lower = points->front(), upper = lower;
+    for(const Eigen::Vector3d& p : *points) {
+      lower = lower.cwiseMin(p);
+      upper = upper.cwiseMax(p);
+    }
+    double cells = 1;
+    for(int i = 0; i < 3; ++i)
+      cells *= std::floor((upper[i] - lower[i]) / grid.cell_size()) + 1;
+    EXPECT_LE(cells, double(1 << 21));
+    std::size_t index;
+    EXPECT_EQ(grid.nearest_within_cell_size((*points)[7], index), 0.);
+    EXPECT_EQ((*points)[index], (*points)[7]);
   }
 }
 
@@ -864,4 +896,63 @@ TEST(SurfaceCells, CoverTheSurfaceOnceAndResolveRegionsLikeTheFineGrowth)
                                 std::back_inserter(differ));
   EXPECT_LT(SD::internal::area_of(fine, differ), 0.002 * fine_area);
   EXPECT_TRUE(std::is_sorted(by_cells.begin(), by_cells.end()));
+}
+
+// ---- cancellation -------------------------------------------------------------
+
+// Threads that report their steps as fast as they can: the callback is
+// called by one of them at a time, with fractions in the loop's range that
+// never decrease, and once it refuses (its 5th call) it is not called
+// again and every thread's next step answers false.
+TEST(Progress, AsksOneThreadAtATimeAndNeverAfterARefusal)
+{
+  std::atomic<int> inside{0};
+  bool overlapped = false;
+  std::vector<double> seen;
+  SD::internal::Progress progress([&](double x) {
+    overlapped = overlapped || inside.fetch_add(1) != 0;
+    seen.push_back(x);
+    const bool go = seen.size() < 5;
+    inside.fetch_sub(1);
+    return go;
+  });
+  const std::size_t steps = std::size_t(1) << 40;
+  SD::internal::Progress::Loop loop(progress, 0.25, 0.75, steps);
+  std::atomic<int> stopped{0};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  std::vector<std::thread> threads;
+  for(int t = 0; t < 4; ++t)
+    threads.emplace_back([&] {
+      while(std::chrono::steady_clock::now() < deadline)
+        if(!loop.step()) {
+          ++stopped;
+          return;
+        }
+    });
+  for(std::thread& t : threads)
+    t.join();
+  EXPECT_EQ(stopped.load(), 4) << "a thread ran until the deadline";
+  EXPECT_TRUE(progress.cancelled());
+  EXPECT_FALSE(overlapped);
+  ASSERT_EQ(seen.size(), 5u);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_GE(seen.front(), 0.25);
+  EXPECT_LE(seen.back(), 0.75);
+  EXPECT_FALSE(progress(0.9));
+  EXPECT_FALSE(progress.report(1.));
+  EXPECT_EQ(seen.size(), 5u);
+}
+
+// Each stage, refused at its first question, returns nothing.
+TEST(Progress, EachStageCancelledReturnsNothing)
+{
+  const Three_copies scene(31);
+  const auto refuse = SDP::callback(std::function<bool(double)>([](double) { return false; }));
+  EXPECT_TRUE(SD::sample_surface<CGAL::Parallel_if_available_tag>(scene.mesh, refuse).samples.empty());
+  const auto samples = SD::sample_surface(scene.mesh);
+  ASSERT_FALSE(samples.samples.empty());
+  EXPECT_TRUE(SD::pair_samples<CGAL::Parallel_if_available_tag>(samples, refuse).transformations.empty());
+  const auto cloud = SD::pair_samples(samples);
+  ASSERT_FALSE(cloud.transformations.empty());
+  EXPECT_TRUE(SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud, refuse).empty());
 }

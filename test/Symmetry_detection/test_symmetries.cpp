@@ -22,6 +22,7 @@
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 
+#include <atomic>
 #include <fstream>
 #include <map>
 #include <string>
@@ -477,23 +478,46 @@ TEST(DetectSymmetries, DeterministicForSeedAndThreads)
   }
 }
 
-TEST(DetectSymmetries, CallbackReportsProgressAndCancels)
+// The callback is asked from inside the stages' parallel loops (pairing
+// takes long enough on any machine to be asked within it), one thread at a
+// time, with fractions that never decrease, up to 1; refusing at any of its
+// calls, from the first to the last, ends the run with nothing written, and
+// it is not asked again.
+TEST(DetectSymmetries, CallbackIsAskedInsideTheStagesAndCancelsAtAnyCall)
 {
-  const Mesh m = sd_test::blob(54, 64, 32);
+  const Copies_scene scene(54, random_placements(55, 3));
   std::vector<double> reported;
-  std::vector<SD::Symmetry> out;
-  SD::detect_symmetries(m, std::back_inserter(out), SDP::number_of_samples(300).callback(std::function<bool(double)>([&](double x) {
-    reported.push_back(x);
-    return true;
-  })));
-  ASSERT_FALSE(reported.empty());
-  EXPECT_EQ(reported.back(), 1.);
-  for(std::size_t k = 0; k + 1 < reported.size(); ++k)
-    EXPECT_LE(reported[k], reported[k + 1]);
-  std::vector<SD::Symmetry> cancelled;
-  SD::detect_symmetries(m, std::back_inserter(cancelled),
-                        SDP::number_of_samples(300).callback(std::function<bool(double)>([](double) { return false; })));
-  EXPECT_TRUE(cancelled.empty());
+  std::atomic<int> inside{0};
+  bool overlapped = false;
+  const std::size_t never = std::numeric_limits<std::size_t>::max();
+  auto run = [&](std::size_t refuse_at, std::size_t& calls_after) {
+    reported.clear();
+    calls_after = 0;
+    std::vector<SD::Symmetry> out;
+    SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(out), SDP::callback(std::function<bool(double)>([&](double x) {
+      overlapped = overlapped || inside.fetch_add(1) != 0;
+      reported.push_back(x);
+      calls_after += reported.size() > refuse_at + 1;
+      inside.fetch_sub(1);
+      // (a cancelled run may be asked fewer times than the full one: it is
+      // refused at its end if not before)
+      return refuse_at == never || (reported.size() <= refuse_at && x < 1.);
+    })));
+    return out;
+  };
+  std::size_t after = 0;
+  ASSERT_FALSE(run(never, after).empty());
+  const std::vector<double> full = reported;
+  EXPECT_FALSE(overlapped);
+  ASSERT_GE(full.size(), 4u);
+  EXPECT_EQ(full.back(), 1.);
+  EXPECT_TRUE(std::is_sorted(full.begin(), full.end()));
+  EXPECT_TRUE(std::any_of(full.begin(), full.end(), [](double x) { return x > 0.2 && x < 0.5; }))
+      << "no call from inside the pairing stage";
+  for(std::size_t k : {std::size_t(0), full.size() / 4, full.size() / 2, 3 * full.size() / 4, full.size() - 1}) {
+    EXPECT_TRUE(run(k, after).empty()) << "refused at call " << k << " of " << full.size();
+    EXPECT_EQ(after, 0u) << "asked again after refusing at call " << k;
+  }
 }
 
 // ---- noise ------------------------------------------------------------------
@@ -501,7 +525,7 @@ TEST(DetectSymmetries, CallbackReportsProgressAndCancels)
 namespace {
 
 // The scene with Gaussian vertex noise of `edges` mean edge lengths, as is
-// and under two random similarities (scales 1e-2 to 1e2): the recall of the
+// and under a random similarity (scales 1e-2 to 1e2): the recall of the
 // true symmetries within 1% of the diagonal must reach `recall` each time,
 // and the most-voted results must be true ones (precision over the top |truth|).
 void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double recall, unsigned seed,
@@ -509,7 +533,9 @@ void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double
 {
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
-  for(int trial = 0; trial < 3; ++trial) {
+  // as is and under one random similarity (a second one cost a third of
+  // these tests' time, which is most of the suite's)
+  for(int trial = 0; trial < 2; ++trial) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh)), scene);

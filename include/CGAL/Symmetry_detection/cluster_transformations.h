@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
 
 #include <CGAL/Fuzzy_sphere.h>
@@ -230,7 +231,8 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
 // two kernel sizes from those picked before it.
 template <class ConcurrencyTag, class Logs, class Metric, class Density>
 std::vector<std::size_t> densest_votes(const Logs& logs, const std::vector<std::size_t>& ids, const Metric& metric,
-                                       double sigma2, std::size_t n_probes, std::size_t count, const Density& density_at)
+                                       double sigma2, std::size_t n_probes, std::size_t count, const Density& density_at,
+                                       Progress& progress)
 {
   std::vector<std::size_t> probes;
   const std::size_t step = (std::max<std::size_t>)(1, (ids.size() + n_probes - 1) / n_probes);
@@ -240,6 +242,8 @@ std::vector<std::size_t> densest_votes(const Logs& logs, const std::vector<std::
   std::vector<std::size_t> slots(probes.size());
   std::iota(slots.begin(), slots.end(), std::size_t(0));
   CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+    if(!progress(0.3))
+      return false;
     density[k] = density_at(logs[probes[k]]);
     return true;
   });
@@ -283,8 +287,10 @@ constexpr int stall_onset = 12, stall_steps = 3, maximum_climb_steps = 100;
 // within 0.1 sigma of a converged one ends there and takes its mode: the
 // seeds of a dense region share the long way up to it, and walk it once.
 // Rounds make the result independent of the order in which climbs run.
+// Stops, with no climb finished, once `progress` says the work is cancelled.
 template <class ConcurrencyTag, class Log, class Shift, class Metric>
-void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift, const Metric& metric, double sigma2)
+void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift, const Metric& metric, double sigma2,
+           Progress& progress)
 {
   const std::size_t n = x.size(), steps_per_round = 4;
   std::vector<std::size_t> leader(n, n), active(n), level(n, 0);
@@ -293,8 +299,10 @@ void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift
   std::vector<Log> densest(x);
   std::vector<double> highest(n, -1.);
   std::iota(active.begin(), active.end(), std::size_t(0));
-  while(!active.empty()) {
+  while(!active.empty() && !progress.cancelled()) {
     CGAL::for_each<ConcurrencyTag>(active, [&](std::size_t s) {
+      if(!progress(0.6))
+        return false;
       for(std::size_t k = 0; k < steps_per_round && !converged[s] && steps[s] < maximum_climb_steps; ++k) {
         const Log next = shift(x[s], density[s], level[s]); // density[s] is x[s]'s
         if(density[s] > highest[s]) {
@@ -342,9 +350,10 @@ void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift
 // The modes of the votes `subset` (indices into the cloud's votes) for the
 // kernel size sigma, as documented for `cluster_transformations()`; members
 // index the cloud's votes.
+// None once `progress` says the work is cancelled.
 template <class ConcurrencyTag, class Metric>
 std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const std::vector<std::size_t>& subset,
-                                      const Metric& metric, double sigma, std::size_t n_seeds)
+                                      const Metric& metric, double sigma, std::size_t n_seeds, Progress& progress)
 {
   typedef Eigen::Matrix<double, 7, 1> Log;
   const std::vector<Transformation>& votes = cloud.transformations;
@@ -410,7 +419,8 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
           std::size_t level = 0;
           shift(x, density, level);
           return density;
-        });
+        },
+        progress);
     seeds.insert(seeds.end(), dense.begin(), dense.end());
     std::sort(seeds.begin(), seeds.end());
     seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
@@ -418,7 +428,9 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
     for(std::size_t s = 0; s < seeds.size(); ++s)
       modes[s] = logs[seeds[s]];
     std::vector<double> densities(seeds.size(), 0.);
-    internal::climb<ConcurrencyTag>(modes, densities, shift, metric, sigma2);
+    internal::climb<ConcurrencyTag>(modes, densities, shift, metric, sigma2, progress);
+    if(progress.cancelled())
+      return std::vector<Cluster>();
 
     // merge modes closer than sigma, densest first (deterministic order);
     // the kept modes near a mode are among those the index holds near it
@@ -462,6 +474,8 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
     std::vector<std::size_t> nearest(ids.size(), found.size()), slots(ids.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      if(!progress(0.9))
+        return false;
       double best = reach2;
       for(std::size_t c : center_index.near(logs[ids[k]], 3. * sigma)) {
         const double d = metric.inverse_aware_distance(found[c].center, logs[ids[k]]);
@@ -472,6 +486,8 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
       }
       return true;
     });
+    if(progress.cancelled())
+      return std::vector<Cluster>();
     for(std::size_t k = 0; k < ids.size(); ++k) // in vote order
       if(nearest[k] < found.size())
         found[nearest[k]].members.push_back(ids[k]);
@@ -536,6 +552,7 @@ Clusters are sorted by votes.
 \cgalParam{`parameters::kernel_size_ratio`, \f$ \sigma \f$ over the mean distance between votes, `double`, 0.02}
 \cgalParam{`parameters::number_of_seeds`, mean-shift seeds, `std::size_t`, 2000}
 \cgalParam{`random_seed`, seed of the choice of seeds, `unsigned int`, 0}
+\cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: no cluster is returned, `std::function<bool(double)>`, none}
 \cgalNamedParamsEnd
 \param metric the distance between votes
 \param kernel_size if not null, receives \f$ \sigma \f$
@@ -572,7 +589,11 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
     return std::vector<Cluster>(); // all votes coincide: no structure to find
   std::vector<std::size_t> all(votes.size());
   std::iota(all.begin(), all.end(), std::size_t(0));
-  return internal::mean_shift_modes<ConcurrencyTag>(cloud, all, metric, sigma, n_seeds);
+  internal::Progress progress = internal::Progress::of(np);
+  std::vector<Cluster> clusters = internal::mean_shift_modes<ConcurrencyTag>(cloud, all, metric, sigma, n_seeds, progress);
+  if(!progress.report(1.))
+    return std::vector<Cluster>();
+  return clusters;
 }
 
 } // namespace Symmetry_detection

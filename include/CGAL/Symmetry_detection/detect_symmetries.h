@@ -83,11 +83,11 @@ inline double normal_smoothing_radius(double noise_level) { return 10. * noise_l
 // The extraction of the modes of `clusters` on `surface` (a Surface_index,
 // a Point_set_index, or Surface_cells of one), as detect_symmetries()
 // documents it; sets the tolerance and the diagonal of `stats`. Empty when
-// `progress` returns false (cancelled).
-template <class ConcurrencyTag, class Surface, class NamedParameters, class Progress>
+// `progress` says the work is cancelled (checked before each mode).
+template <class ConcurrencyTag, class Surface, class NamedParameters>
 std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& samples, const Transformation_cloud& cloud,
                                     const std::vector<Cluster>& clusters, const Adjoint_invariant_metric<>& metric,
-                                    const NamedParameters& np, const Progress& progress, Detection_statistics& stats)
+                                    const NamedParameters& np, Progress& progress, Detection_statistics& stats)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -197,20 +197,24 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
     std::vector<std::size_t> slots(picked.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      if(progress.cancelled())
+        return false;
       kept[k] = extract(list[picked[k]], candidates[k]) ? 1 : 0;
-      return true;
+      return progress(0.7 + 0.25 * double(next) / double(list.size()));
     });
+    if(progress.cancelled())
+      return false;
     for(std::size_t k = 0; k < picked.size(); ++k)
       if(kept[k])
         floor = (std::min)(floor, candidates[k].rms_error);
     for(std::size_t k = 0; k < picked.size(); ++k)
       if(kept[k] && !(noisy && candidates[k].rms_error > 1.4 * floor))
         merge(std::move(candidates[k]));
-    return add_compositions<ConcurrencyTag>(context, found, parts, maximum, !rigid_only);
+    return add_compositions<ConcurrencyTag>(context, found, parts, maximum, !rigid_only, &progress);
   };
   std::size_t next = 0, idle = patience;
   while(next < clusters.size() && (next < leading || idle < patience) && found.size() < maximum) {
-    if(!progress(0.7 + 0.25 * next / clusters.size())) {
+    if(!progress(0.7 + 0.25 * double(next) / double(clusters.size()))) {
       cancelled = true;
       break;
     }
@@ -234,7 +238,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
     const std::size_t c = lone[k];
     if(reached[c])
       continue;
-    if(!progress(0.95 + 0.05 * k / lone.size())) {
+    if(!progress(0.95 + 0.05 * double(k) / double(lone.size()))) {
       cancelled = true;
       break;
     }
@@ -246,7 +250,8 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
         own.push_back(id);
     }
     const std::vector<Cluster> modes = mean_shift_modes<ConcurrencyTag>(
-        cloud, own, metric, stats.kernel_size, (std::max<std::size_t>)(64, n_seeds * own.size() / cloud.transformations.size()));
+        cloud, own, metric, stats.kernel_size, (std::max<std::size_t>)(64, n_seeds * own.size() / cloud.transformations.size()),
+        progress);
     for(std::size_t from = 0; from < modes.size() && from < 2 * chunk && !reached[c] && found.size() < maximum;) {
       extract_chunk(modes, from);
       reached = parts.reached_components();
@@ -257,7 +262,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
   if(noisy)
     found.erase(std::remove_if(found.begin(), found.end(), [&](const Symmetry& s) { return s.rms_error > 1.4 * floor; }),
                 found.end());
-  if(cancelled)
+  if(cancelled || progress.cancelled())
     found.clear();
   return found;
 }
@@ -268,15 +273,19 @@ constexpr std::size_t maximum_extraction_cells = 65536;
 
 // extract_modes() on `surface`, or on cells of it whose regions are then
 // resolved to its elements (Surface_cells::resolve(), at the tolerance)
-template <class ConcurrencyTag, class Surface, class NamedParameters, class Progress>
+template <class ConcurrencyTag, class Surface, class NamedParameters>
 std::vector<Symmetry> extract_symmetries(const Surface& surface, const Sample_set& samples,
                                          const Transformation_cloud& cloud, const std::vector<Cluster>& clusters,
                                          const Adjoint_invariant_metric<>& metric, const NamedParameters& np,
-                                         const Progress& progress, Detection_statistics& stats)
+                                         Progress& progress, Detection_statistics& stats)
 {
+  if(progress.cancelled()) // (`surface` may be incomplete)
+    return std::vector<Symmetry>();
   if(surface.number_of_faces() <= maximum_extraction_cells)
     return extract_modes<ConcurrencyTag>(surface, samples, cloud, clusters, metric, np, progress, stats);
   const Surface_cells<Surface> cells(surface, maximum_extraction_cells);
+  if(!progress(0.7))
+    return std::vector<Symmetry>();
   std::vector<Symmetry> found = extract_modes<ConcurrencyTag>(cells, samples, cloud, clusters, metric, np, progress, stats);
   CGAL::for_each<ConcurrencyTag>(found, [&](Symmetry& s) {
     s.region_faces = cells.resolve(s.matrix, s.region_faces, stats.tolerance);
@@ -287,9 +296,10 @@ std::vector<Symmetry> extract_symmetries(const Surface& surface, const Sample_se
   return found;
 }
 
-// The pipeline after sampling, for meshes and point sets alike: `sample`
-// returns the Sample_set, `make_surface()` the surface the extraction works
-// on (Surface_index or Point_set_index).
+// The pipeline after sampling, for meshes and point sets alike:
+// `sample(callback)` returns the Sample_set, `make_surface(samples,
+// progress)` the surface the extraction works on (Surface_index or
+// Point_set_index).
 template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class OutputIterator, class NamedParameters>
 OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, OutputIterator out,
                                  const NamedParameters& np, Detection_statistics* statistics)
@@ -297,16 +307,16 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef std::chrono::steady_clock Clock;
-  const std::function<bool(double)> callback =
-      choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
-  auto progress = [&](double x) { return !callback || callback(x); };
+  // the user's callback, over the whole run; each stage reports its own
+  // progress into its part of [0, 1], from inside its loops
+  Progress progress = Progress::of(np);
   Detection_statistics stats;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
 
   auto t0 = Clock::now();
-  const Sample_set samples = sample();
+  const Sample_set samples = sample(progress.part(0., 0.2));
   auto t1 = Clock::now();
   stats.timings_ms[0] = ms(t0, t1);
   stats.samples = samples.samples.size();
@@ -314,19 +324,19 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   stats.scale = samples.scale;
   stats.noise_level = samples.noise.level;
   stats.number_of_neighbors = samples.noise.number_of_neighbors;
-  if(!progress(0.2)) {
+  if(!progress.report(0.2)) {
     if(statistics)
       *statistics = stats;
     return out;
   }
-  const Transformation_cloud cloud = pair_samples<ConcurrencyTag>(samples, np);
+  const Transformation_cloud cloud = pair_samples<ConcurrencyTag>(samples, np.callback(progress.part(0.2, 0.5)));
   auto t2 = Clock::now();
   stats.timings_ms[1] = ms(t1, t2);
   stats.pairs = cloud.pairs_tested;
   stats.reference_reflection = cloud.mirror;
   stats.normalization = cloud.normalization;
   stats.transformations = cloud.transformations.size();
-  if(!progress(0.5)) {
+  if(!progress.report(0.5)) {
     if(statistics)
       *statistics = stats;
     return out;
@@ -341,23 +351,25 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   // spread over three kernel sizes along s and form no mode.
   const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma,
                                          parameters::defaults::clustering_epsilon);
-  const std::vector<Cluster> clusters = cluster_transformations<ConcurrencyTag>(cloud, np, metric, &stats.kernel_size);
+  const std::vector<Cluster> clusters =
+      cluster_transformations<ConcurrencyTag>(cloud, np.callback(progress.part(0.5, 0.7)), metric, &stats.kernel_size);
   auto t3 = Clock::now();
   stats.timings_ms[2] = ms(t2, t3);
   stats.clusters = clusters.size();
-  if(!progress(0.7)) {
+  if(!progress.report(0.7)) {
     if(statistics)
       *statistics = stats;
     return out;
   }
 
   std::vector<Symmetry> found =
-      extract_symmetries<ConcurrencyTag>(make_surface(samples), samples, cloud, clusters, metric, np, progress, stats);
+      extract_symmetries<ConcurrencyTag>(make_surface(samples, progress), samples, cloud, clusters, metric, np, progress, stats);
   std::stable_sort(found.begin(), found.end(), [](const Symmetry& a, const Symmetry& b) { return a.votes > b.votes; });
   stats.timings_ms[3] = ms(t3, Clock::now());
-  progress(1.);
   if(statistics)
     *statistics = stats;
+  if(!progress.report(1.))
+    return out;
   for(Symmetry& s : found)
     *out++ = std::move(s);
   return out;
@@ -433,7 +445,7 @@ symmetries, conjugated.
 \param np the named parameters of the stages (`number_of_samples`, `random_seed`,
 `parameters::rigid_only`, `parameters::reflections`, `parameters::kernel_size_ratio`, ...), and:
 \cgalNamedParamsBegin
-\cgalParam{`callback`, progress in [0\, 1]; returning `false` cancels (an empty result), `std::function<bool(double)>`, none}
+\cgalParam{`callback`, called with the progress in [0\, 1] throughout the stages: from the threads of their parallel loops (one at a time\, at most every 20 ms between the ends of stages); returning `false` cancels: nothing is written to `out` and the function returns within about 20 ms plus the longest single step of a stage (one jet fit\, one source's pairs\, one climb\, one mode's extraction\, one set-up step such as an AABB tree's construction): measured at most 111 ms on meshes of 72k to 89k faces and 722 ms on 1M faces (`benchmark_cancellation`), `std::function<bool(double)>`, none}
 \cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
 \cgalParam{`parameters::maximum_number_of_symmetries`, most symmetries reported\, voted and composed, `std::size_t`, 1000}
 \cgalNamedParamsEnd
@@ -453,10 +465,13 @@ OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
 {
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
-  return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(mesh, np); },
-                                                     [&](const Sample_set& samples) {
+  return internal::detect_symmetries<ConcurrencyTag>([&](const std::function<bool(double)>& callback) {
+                                                       return sample_surface<ConcurrencyTag>(mesh, np.callback(callback));
+                                                     },
+                                                     [&](const Sample_set& samples, internal::Progress& progress) {
                                                        return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level),
-                                                                                     internal::noise_sets_tolerance(samples), ConcurrencyTag());
+                                                                                     internal::noise_sets_tolerance(samples), ConcurrencyTag(),
+                                                                                     &progress);
                                                      },
                                                      out, np, statistics);
 }
@@ -493,14 +508,16 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, const NamedParameters& np,
                                  Detection_statistics* statistics = nullptr)
 {
-  auto make_surface = [&](const Sample_set& samples) {
+  auto make_surface = [&](const Sample_set& samples, internal::Progress& progress) {
     std::vector<Eigen::Vector3d> positions, normals;
     internal::point_set_coordinates(points, np, positions, normals);
     return internal::Point_set_index(std::move(positions), std::move(normals), ConcurrencyTag(),
                                      internal::normal_smoothing_radius(samples.noise.level),
-                                     internal::noise_sets_tolerance(samples));
+                                     internal::noise_sets_tolerance(samples), &progress);
   };
-  return internal::detect_symmetries<ConcurrencyTag>([&] { return sample_surface<ConcurrencyTag>(points, np); },
+  return internal::detect_symmetries<ConcurrencyTag>([&](const std::function<bool(double)>& callback) {
+                                                       return sample_surface<ConcurrencyTag>(points, np.callback(callback));
+                                                     },
                                                      make_surface, out, np, statistics);
 }
 

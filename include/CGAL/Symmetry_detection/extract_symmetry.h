@@ -6,6 +6,7 @@
 
 #include <CGAL/Symmetry_detection/Symmetry.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/run_both.h>
 #include <CGAL/Symmetry_detection/internal/surface_boundary.h>
 
@@ -106,12 +107,20 @@ public:
   // true symmetry then maps within a fraction of the noise, an accidental
   // one keeps its systematic error, and refinement is not pulled by the noise.
   // The AABB tree is built concurrently with the rest (`ConcurrencyTag`).
+  // Once `progress` (if given) says the work is cancelled, the steps left
+  // are skipped: the index is then incomplete, and must not be used.
   template <class PolygonMesh, class VertexPointMap, class ConcurrencyTag = CGAL::Sequential_tag>
   Surface_index(const PolygonMesh& input, VertexPointMap vpm, double smoothing_radius = 0, bool denoise = false,
-                ConcurrencyTag = ConcurrencyTag())
+                ConcurrencyTag = ConcurrencyTag(), Progress* progress = nullptr)
   {
+    // (a million faces take a second in all)
+    auto go_on = [progress] { return !progress || (*progress)(0.); };
     copy(input, vpm);
+    if(!go_on())
+      return;
     add_faces();
+    if(!go_on())
+      return;
     run_both<ConcurrencyTag>(
         [&] {
           m_tree.insert(faces(m_mesh).first, faces(m_mesh).second, m_mesh);
@@ -120,6 +129,8 @@ public:
         },
         [&] {
           m_boundary = Surface_boundary(m_mesh);
+          if(!go_on())
+            return;
           if(smoothing_radius > 0) {
             Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
             m_normals = std::move(smoothed.normals);
@@ -128,12 +139,16 @@ public:
               m_denoise_radius = smoothing_radius;
             }
           }
+          if(!go_on())
+            return;
           std::vector<Centroid_entry> entries;
           entries.reserve(m_centroids.size());
           for(std::size_t f = 0; f < m_centroids.size(); ++f)
             entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
           m_centroid_tree.insert(entries.begin(), entries.end());
           m_centroid_tree.build();
+          if(!go_on())
+            return;
           const double size = 2. * std::sqrt(typical_area());
           if(size > 0)
             m_centroid_grid = Point_grid(m_centroids, size, 64);
@@ -372,7 +387,7 @@ public:
   // the input's)
   template <class ConcurrencyTag>
   Point_set_index(std::vector<Eigen::Vector3d> points, std::vector<Eigen::Vector3d> normals, ConcurrencyTag,
-                  double smoothing_radius = 0, bool denoise = false)
+                  double smoothing_radius = 0, bool denoise = false, Progress* progress = nullptr)
     : m_points(std::move(points)), m_normals(std::move(normals)), m_areas(m_points.size(), 0.),
       m_neighbors(m_points.size() * k, m_points.size())
   {
@@ -387,6 +402,8 @@ public:
       slots[i] = i;
     if(n > 0)
       CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t i) {
+        if(progress && !(*progress)(0.))
+          return false; // (incomplete: must not be used)
         Search search(m_tree, to_point(m_points[i]), n + 1);
         double r2 = 0;
         std::size_t j = 0;
@@ -401,7 +418,7 @@ public:
       });
     for(double a : m_areas)
       m_total_area += a;
-    if(smoothing_radius > 0) {
+    if(smoothing_radius > 0 && !(progress && progress->cancelled())) {
       Smoothed_elements smoothed = smoothed_elements(*this, smoothing_radius);
       m_normals = std::move(smoothed.normals);
       if(denoise) {

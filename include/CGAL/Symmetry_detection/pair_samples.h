@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/Sample_set.h>
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
 
@@ -173,6 +174,7 @@ on the placement, orientation or scale of the input except through the adjoint.
 \cgalParam{`parameters::reflections`, also pair with the mirrored copy, `bool`, `true`}
 \cgalParam{`parameters::curvature_tolerance`, relative difference of curvatures accepted, `double`, 0.15}
 \cgalParam{`parameters::alignment_tolerance`, accepted mean patch distance\, in support spacings, `double`, 1.0}
+\cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the cloud returned then has no transformation, `std::function<bool(double)>`, none}
 \cgalNamedParamsEnd
 \param lie the map of the transformations to the voting domain (default: the SIM(3) logarithm)
 
@@ -196,6 +198,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   if(!(samples.scale > 0) || samples.support.empty())
     throw std::invalid_argument("pair_samples: the sample set has no scale or support (use sample_surface())");
 
+  internal::Progress progress = internal::Progress::of(np);
   Transformation_cloud cloud;
   const double translation_snap_angle = 0.3; // radians
   const std::vector<Sample>& P = samples.samples;
@@ -294,7 +297,10 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   std::vector<Counts> counts(n_sources);
   std::vector<std::size_t> source_slots(n_sources);
   std::iota(source_slots.begin(), source_slots.end(), std::size_t(0));
+  internal::Progress::Loop pairing(progress, 0.05, 0.95, n_sources);
   CGAL::for_each<ConcurrencyTag>(source_slots, [&](std::size_t slot) {
+    if(pairing.cancelled())
+      return false;
     const std::size_t i = sources[slot];
     const Sample& a = P[i];
     const Eigen::Vector3d pa = (a.point - c) / scale;
@@ -393,8 +399,10 @@ Transformation_cloud pair_samples(const Sample_set& samples,
         }
       }
     }
-    return true;
+    return pairing.step();
   });
+  if(progress.cancelled())
+    return cloud; // no votes
   // the slots' votes in slot order, copied in parallel (tens of megabytes)
   std::vector<std::size_t> offset(n_sources + 1, 0);
   for(std::size_t slot = 0; slot < n_sources; ++slot) {
@@ -409,6 +417,7 @@ Transformation_cloud pair_samples(const Sample_set& samples,
     std::vector<Transformation>().swap(found[slot]); // frees each slot once copied
     return true;
   });
+  progress.report(1.);
   return cloud;
 }
 

@@ -209,6 +209,7 @@ the result does not depend on it.
 \cgalParam{`parameters::umbilic_ratio`, \f$ \rho \f$, `double`, 0.75}
 \cgalParam{`parameters::flatness_threshold`, \f$ \phi \f$, `double`, 0.05}
 \cgalParam{`parameters::sharp_angle`, angle between the normals of a sharp edge's faces\, in degrees, `double`, 30}
+\cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the sample set returned is then empty, `std::function<bool(double)>`, none}
 \cgalNamedParamsEnd
 
 \throws std::invalid_argument if the mesh has no face, a face that is not a
@@ -224,6 +225,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
                           const NamedParameters& np = CGAL::parameters::default_values())
 {
   const internal::Sampling_parameters p(np);
+  internal::Progress progress = internal::Progress::of(np);
   const std::size_t n_samples = p.n_samples;
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
@@ -237,6 +239,9 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   corners.reserve(triangles.capacity());
   areas.reserve(triangles.capacity());
   for(auto f : faces(mesh)) {
+    // (a million faces take a second to reach the first fit)
+    if(triangles.size() % 65536 == 65535 && !progress(0.))
+      return Sample_set();
     Eigen::Vector3d p[3];
     int n = 0;
     for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
@@ -262,7 +267,11 @@ Sample_set sample_surface(const PolygonMesh& mesh,
 
   Sample_set result;
   const internal::Corner_positions positions(corners);
+  if(!progress(0.02))
+    return Sample_set();
   const std::vector<double> density = internal::triangle_densities(internal::triangle_components(positions), areas);
+  if(!progress(0.04))
+    return Sample_set();
   std::vector<double> cumulative(triangles.size());
   double weight = 0;
   for(std::size_t i = 0; i < triangles.size(); ++i) {
@@ -314,6 +323,8 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   }
   internal::Jet_tree tree(support.begin(), support.end());
   tree.build();
+  if(!progress(0.06))
+    return Sample_set();
 
   // ---- Monge jet fits (independent per sample: parallel when asked) --------
   std::vector<Eigen::Vector3d> orientation(n_samples);
@@ -321,11 +332,14 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     orientation[i] = triangles[drawn[i].face].normal;
   // the vertices' noise, if larger: points drawn on a face interpolate it, by
   // 1/sqrt(2) on average
-  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result,
-                                       internal::mesh_vertex_noise<ConcurrencyTag>(mesh, vpm, p, result.scale) /
-                                           std::sqrt(2.));
-
+  const double vertex_noise = internal::mesh_vertex_noise<ConcurrencyTag>(mesh, vpm, p, result.scale) / std::sqrt(2.);
+  if(!progress(0.1))
+    return Sample_set();
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, vertex_noise, &progress);
+  if(!progress(0.9))
+    return Sample_set();
   add_corner_samples(triangles, corners, positions, p, result);
+  progress.report(1.);
   return result;
 }
 
@@ -386,6 +400,7 @@ Sample_set sample_surface(const PointRange& points,
     ids.resize(p.support_size());
     std::sort(ids.begin(), ids.end());
   }
+  internal::Progress progress = internal::Progress::of(np);
   Sample_set result;
   std::vector<internal::Jet_point> support;
   for(std::size_t id : ids) {
@@ -441,8 +456,12 @@ Sample_set sample_surface(const PointRange& points,
   // the points' noise measured as a mesh's vertices' is, if larger (the
   // samples are points: not scaled): on a gear's noisy vertices at a
   // quarter of an edge, the samples' fits see its teeth and measure none
-  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result,
-                                       internal::point_noise<ConcurrencyTag>(position, result.support, p, result.scale));
+  const double point_noise = internal::point_noise<ConcurrencyTag>(position, result.support, p, result.scale);
+  if(!progress(0.1))
+    return Sample_set();
+  internal::fit_frames<ConcurrencyTag>(drawn, orientation, tree, p, result, point_noise, &progress);
+  if(!progress.report(1.))
+    return Sample_set();
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/Symmetry.h>
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 
 #include <CGAL/for_each.h>
 
@@ -178,10 +179,11 @@ struct Shared_parts
 // their products, grown and refined like a mode, and measured by the same
 // tests, are added with no votes (`Symmetry::composed`), round after round
 // until nothing new holds or `limit` symmetries are found (and at most
-// 2 `limit` products are grown in all).
+// 2 `limit` products are grown in all), or the work is cancelled (`progress`,
+// asked before each product is grown; what was added is then incomplete).
 template <class ConcurrencyTag, class Surface>
 bool add_compositions(const Extraction_context<Surface>& context, std::vector<Symmetry>& found, Shared_parts& parts,
-                      std::size_t limit, bool with_scale)
+                      std::size_t limit, bool with_scale, Progress* progress = nullptr)
 {
   const Surface& surface = context.surface;
   const std::size_t n_markers = 32;
@@ -246,7 +248,7 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
   parts.find_components(surface);
   add_sides(fresh, {});
   bool new_copies = std::find(parts.copies.begin() + fresh, parts.copies.end(), 1) != parts.copies.end();
-  for(int round = 0; round < 16 && found.size() < limit; ++round) {
+  for(int round = 0; round < 16 && found.size() < limit && !(progress && progress->cancelled()); ++round) {
     // inside[x]: the sides y that hold most markers of side x
     std::vector<std::vector<std::size_t> > inside(sides.size());
     for(std::size_t x = 0; x < sides.size(); ++x) {
@@ -308,6 +310,8 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
     std::vector<std::size_t> slots(distinct.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      if(progress && !(*progress)(0.))
+        return false;
       const std::vector<std::size_t>& seeds = sides[2 * distinct[k].first + distinct[k].first_side];
       Eigen::Matrix4d T = distinct[k].matrix;
       std::vector<std::size_t> region = grow_region(surface, T, seeds, context.tolerance);

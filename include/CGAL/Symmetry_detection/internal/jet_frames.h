@@ -10,6 +10,7 @@
 
 #include <CGAL/Symmetry_detection/Sample_set.h>
 #include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -187,7 +188,7 @@ inline double noise_of_fits(double residual_n, double residual_2n)
 template <class ConcurrencyTag>
 Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
                                 const Jet_tree& tree, std::size_t support_size, const Sampling_parameters& p,
-                                double scale, double least_level = 0.)
+                                double scale, double least_level = 0., Progress* progress = nullptr)
 {
   std::vector<std::size_t> subset;
   for(std::size_t i = 0; i < drawn.size(); i += (std::max<std::size_t>)(1, drawn.size() / 256))
@@ -207,6 +208,8 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
     std::vector<std::size_t> slots(subset.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      if(progress && !(*progress)(0.2))
+        return false;
       fits[k] = fit_jet(drawn[subset[k]], orientation[subset[k]], tree, n, p);
       return true;
     });
@@ -250,7 +253,8 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
   noise.curvature_error = curvature_noise(level);
   // (an exact median fit, 0, has no noise to average out: flat parts of a
   // CAD model keep the smallest fits)
-  while(level.ok && level.residual > 0 && level.relative > 0.05 && next.n <= largest) {
+  while(level.ok && level.residual > 0 && level.relative > 0.05 && next.n <= largest &&
+        !(progress && progress->cancelled())) {
     if(!next.ok || next.residual > 1.5 * level.residual)
       break;
     level = std::move(next);
@@ -312,17 +316,23 @@ double vertex_noise(const std::vector<Eigen::Vector3d>& queries, const std::vect
 // Fits a jet at each drawn sample on its nearest support points (as many as
 // `measure_noise()` found), orients it like `orientation[i]` (the input's
 // normal there), and keeps the samples that are neither flat, umbilic nor
-// degenerate in `result` (whose scale must be set), in drawing order.
+// degenerate in `result` (whose scale must be set), in drawing order; none
+// if `progress` says the work is cancelled.
 template <class ConcurrencyTag>
 void fit_frames(std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation, const Jet_tree& tree,
-                const Sampling_parameters& p, Sample_set& result, double least_level = 0.)
+                const Sampling_parameters& p, Sample_set& result, double least_level = 0., Progress* progress = nullptr)
 {
   enum Status { KEPT, UMBILIC, FLAT, DEGENERATE };
-  result.noise = measure_noise<ConcurrencyTag>(drawn, orientation, tree, result.support.size(), p, result.scale, least_level);
+  result.noise = measure_noise<ConcurrencyTag>(drawn, orientation, tree, result.support.size(), p, result.scale,
+                                               least_level, progress);
   std::vector<int> status(drawn.size(), DEGENERATE);
   std::vector<std::size_t> indices(drawn.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
+  Progress none(nullptr);
+  Progress::Loop fitting(progress ? *progress : none, 0.3, 0.9, drawn.size());
   CGAL::for_each<ConcurrencyTag>(indices, [&](std::size_t i) {
+    if(!fitting.step())
+      return false;
     const Jet_fit fit = fit_jet(drawn[i], orientation[i], tree, result.noise.number_of_neighbors, p);
     if(!fit.ok)
       return true;
@@ -337,6 +347,8 @@ void fit_frames(std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& 
       status[i] = KEPT;
     return true;
   });
+  if(progress && progress->cancelled())
+    return;
   for(std::size_t i = 0; i < drawn.size(); ++i) {
     switch(status[i]) {
     case KEPT: result.samples.push_back(drawn[i]); break;

@@ -50,12 +50,11 @@ public:
       upper = upper.cwiseMax(p);
     }
     const Eigen::Vector3d extent = upper - m_min;
-    const double max_cells = double(1 << 21);
-    m_h = (std::max)(h, std::cbrt(((extent / h).array() + 1.).prod() / max_cells) * h);
-    if(!(m_h > 0))
-      m_h = 1;
+    m_h = cell_size_for(extent, h);
     for(int i = 0; i < 3; ++i)
-      m_n[i] = static_cast<std::int64_t>(std::floor(extent[i] / m_h)) + 1;
+      m_n[i] = m_h < std::numeric_limits<double>::infinity()
+                   ? static_cast<std::int64_t>(std::floor(extent[i] / m_h)) + 1
+                   : 1;
     std::vector<std::uint32_t> cell_of(points.size());
     m_start.assign(static_cast<std::size_t>(m_n[0] * m_n[1] * m_n[2]) + 1, 0);
     for(std::size_t k = 0; k < points.size(); ++k) {
@@ -170,11 +169,38 @@ public:
   }
 
 private:
+  // h, or larger so that the grid has at most 2^21 cells: by the cube root
+  // of the volume ratio, then doubled while too many (a flat or long extent
+  // has more cells along its long axes than a cube of the same volume: a
+  // fuzzed sliver asked for 10^16). Infinite if no size holds (an extent
+  // that is not finite): one cell.
+  static double cell_size_for(const Eigen::Vector3d& extent, double h)
+  {
+    const double max_cells = double(1 << 21);
+    auto cells = [&](double size) {
+      double n = 1;
+      for(int i = 0; i < 3; ++i)
+        n *= std::floor(extent[i] / size) + 1.;
+      return n;
+    };
+    double size = h > 0 && h < std::numeric_limits<double>::infinity() ? h : 1.;
+    const double volume_ratio = std::cbrt(cells(size) / max_cells);
+    if(volume_ratio > 1 && volume_ratio < std::numeric_limits<double>::infinity())
+      size *= volume_ratio;
+    for(int k = 0; k < 2100 && !(cells(size) <= max_cells); ++k)
+      size *= 2;
+    return cells(size) <= max_cells ? size : std::numeric_limits<double>::infinity();
+  }
+
+  // (clamped before the conversion: a coordinate beyond the grid, or not
+  // finite, is in a border cell)
   std::size_t cell(const Eigen::Vector3d& p) const
   {
     std::int64_t index[3];
-    for(int i = 0; i < 3; ++i)
-      index[i] = (std::min)(m_n[i] - 1, static_cast<std::int64_t>(std::floor((p[i] - m_min[i]) / m_h)));
+    for(int i = 0; i < 3; ++i) {
+      const double x = std::floor((p[i] - m_min[i]) / m_h);
+      index[i] = x >= 0 ? static_cast<std::int64_t>((std::min)(x, double(m_n[i] - 1))) : 0;
+    }
     return static_cast<std::size_t>((index[2] * m_n[1] + index[1]) * m_n[0] + index[0]);
   }
 

@@ -1,0 +1,127 @@
+// How soon detect_symmetries() returns once its `callback` asks it to stop
+// (all threads, default settings). For each input: one run that records
+// every call of the callback (the largest gap between two calls, and the
+// progress where it ends, bound the wait for the next chance to stop), then
+// runs cancelled at 5%, 15%, ..., 95% of the uncancelled run's time (every
+// call of the callback from that moment on returns false): the latency is
+// the time from that moment to the function's return, and the symmetries
+// the cancelled runs output (none is right). Inputs: a CGAL mesh (default refined_elephant.off, 89k
+// faces), a ring of 8 copies of a blob, and a wavy height field of 1M faces.
+// Usage: benchmark_cancellation [mesh.off]
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
+
+#include "scenes.h" // the tests' procedural meshes
+#include "test_util.h"
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using sd_test::Mesh;
+namespace SD = CGAL::Symmetry_detection;
+typedef CGAL::Parallel_if_available_tag Par;
+typedef std::chrono::steady_clock Clock;
+
+static double ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// An n x n grid of the unit square lifted by products of sines (as in
+// benchmark_pipeline): 2 n^2 triangles, many near-symmetries.
+static Mesh wavy_height_field(int n)
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double x = double(i) / n, y = double(j) / n;
+      const double z = 0.03 * std::sin(2 * M_PI * 3.3 * x + 0.7) * std::cos(2 * M_PI * 2.1 * y + 0.3) +
+                       0.02 * std::sin(2 * M_PI * 1.3 * (x + y));
+      v.push_back(m.add_vertex(sd_test::K::Point_3(x, y, z)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.add_face(v[a], v[b], v[d]);
+      m.add_face(v[a], v[d], v[c]);
+    }
+  return m;
+}
+
+// one uncancelled run: the callback's calls (time, progress) and the total
+static double record(const Mesh& m, std::vector<std::pair<double, double> >& calls)
+{
+  std::vector<SD::Symmetry> found;
+  const auto t0 = Clock::now();
+  const std::function<bool(double)> callback = [&](double x) {
+    calls.emplace_back(ms(t0, Clock::now()), x);
+    return true;
+  };
+  SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::callback(callback));
+  return ms(t0, Clock::now());
+}
+
+// one run cancelled after `after` ms: the time from then to the return (0 if
+// it ended before), and how many symmetries it output if cancelled
+static double latency(const Mesh& m, double after, std::size_t& found_count)
+{
+  std::vector<SD::Symmetry> found;
+  const auto t0 = Clock::now();
+  bool refused = false;
+  const std::function<bool(double)> callback = [&](double) {
+    refused = refused || ms(t0, Clock::now()) >= after;
+    return !refused;
+  };
+  SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::callback(callback));
+  found_count = refused ? found.size() : 0;
+  return (std::max)(0., ms(t0, Clock::now()) - after);
+}
+
+static void row(const std::string& name, const Mesh& m)
+{
+  std::vector<std::pair<double, double> > calls;
+  const double total = record(m, calls);
+  double gap = calls.empty() ? total : calls.front().first, gap_at = 0.;
+  for(std::size_t k = 1; k < calls.size(); ++k)
+    if(calls[k].first - calls[k - 1].first > gap) {
+      gap = calls[k].first - calls[k - 1].first;
+      gap_at = calls[k].second;
+    }
+  std::vector<double> waits;
+  std::size_t leaked = 0;
+  for(int k = 0; k < 10; ++k) {
+    std::size_t found = 0;
+    waits.push_back(latency(m, total * (0.05 + 0.1 * k), found));
+    leaked += found;
+  }
+  std::sort(waits.begin(), waits.end());
+  std::printf("%-26s %9zu %9.0f %7zu %9.1f %6.2f %9.1f %9.1f %7zu\n", name.c_str(),
+              static_cast<std::size_t>(num_faces(m)), total, calls.size(), gap, gap_at, waits[waits.size() / 2],
+              waits.back(), leaked);
+}
+
+int main(int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/refined_elephant.off";
+  Mesh input;
+  if(!CGAL::IO::read_polygon_mesh(path, input) || is_empty(input)) {
+    std::fprintf(stderr, "benchmark_cancellation: cannot read %s\n", path.c_str());
+    return 1;
+  }
+  std::printf("%-26s %9s %9s %7s %9s %6s %9s %9s %7s\n", "input", "faces", "run ms", "calls", "gap ms", "at",
+              "median ms", "worst ms", "output");
+  row(path.substr(path.find_last_of('/') + 1), input);
+  sd_test::Random rnd(48);
+  row("ring of 8 blobs", sd_test::copies(sd_test::blob(49, 96, 48),
+                                         sd_test::powers(sd_test::screw(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, 0),
+                                                                        M_PI / 4, 0),
+                                                         8, sd_test::rigid(rnd.rotation(), Eigen::Vector3d(4, 0, 0)))));
+  row("wavy 707x707", wavy_height_field(707));
+  return 0;
+}
