@@ -127,5 +127,14 @@ endif()
 # ---- what scripts/test_sanitized.sh builds: the quick tests and the program
 if(SYMMETRY_DETECTION_SANITIZE AND SYMMETRY_DETECTION_BUILD_TESTS AND SYMMETRY_DETECTION_BUILD_EXAMPLES)
   add_custom_target(sanitized_checks)
-  add_dependencies(sanitized_checks test_lie_algebra test_detection detect_symmetries)
+  add_dependencies(sanitized_checks test_lie_algebra test_detection detect_symmetries fuzz_replay)
+endif()
+
+# ---- what scripts/test.sh (CI) builds: the programs the tests run, and the
+# examples; not the benchmarks, which no test runs (scripts/build.sh builds
+# them too)
+if(SYMMETRY_DETECTION_BUILD_TESTS AND SYMMETRY_DETECTION_BUILD_EXAMPLES)
+  add_custom_target(test_programs)
+  add_dependencies(test_programs test_lie_algebra test_detection test_symmetries test_orbits fuzz_replay
+                   detect_symmetries lie_algebra_orbit)
 endif()

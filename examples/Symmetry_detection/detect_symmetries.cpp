@@ -8,38 +8,27 @@
 //
 // With no INPUT it runs on a built-in scene and says which.
 
+#include "read_input.h"     // the input, read and checked
+#include "allocation_cap.h" // (while reading it)
+
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
-#include <CGAL/Symmetry_detection/orient_normals.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/IO/read_points.h>
-#include <CGAL/jet_estimate_normals.h>
-#include <CGAL/property_map.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #endif
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <memory>
-#include <new>
-#include <utility>
-#include <array>
-#include <cctype>
-#include <random>
 #include <limits>
+#include <new>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -48,11 +37,7 @@
 
 #include <unistd.h>
 
-namespace SD = CGAL::Symmetry_detection;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
-typedef std::vector<Point_with_normal> Point_set;
+using namespace detect_symmetries_program;
 
 namespace {
 
@@ -66,6 +51,26 @@ struct Options
 };
 
 bool isatty_stderr() { return ::isatty(2) == 1; }
+
+// Ctrl-C (SIGINT) or SIGTERM cancels the detection through its callback; the
+// program then ends with a one-line message and writes no output. A second
+// signal ends it at once (the default action): its output files are written
+// aside and renamed, so it leaves none half-written either.
+volatile std::sig_atomic_t interrupted = 0;
+
+extern "C" void on_interrupt(int signal)
+{
+  interrupted = 1;
+  std::signal(signal, SIG_DFL);
+}
+
+void stop_if_interrupted()
+{
+  if(!interrupted)
+    return;
+  std::fprintf(stderr, "%sdetect_symmetries: interrupted, nothing written\n", isatty_stderr() ? "\n" : "");
+  std::exit(130);
+}
 
 // (C stdio: std::cerr is held back while CGAL's readers run)
 [[noreturn]] void fail(const std::string& message)
@@ -186,117 +191,6 @@ Mesh default_scene()
   return scene;
 }
 
-std::string extension(const std::string& path)
-{
-  const std::size_t dot = path.find_last_of('.');
-  std::string e = dot == std::string::npos ? "" : path.substr(dot + 1);
-  for(char& c : e)
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
-// A point set with normals; without normals in the file they are estimated
-// (jet fit on 18 neighbours) and oriented (minimum spanning tree on each part
-// of the set: a scan of several objects keeps them all), and the points left
-// unoriented are dropped, with a message.
-Point_set read_points(const std::string& path, bool quiet)
-{
-  Point_set points;
-  const auto np = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
-  if(!CGAL::IO::read_points(path, std::back_inserter(points), np) || points.empty())
-    fail("cannot read a polygon mesh or a point set from " + path);
-  bool has_normals = true;
-  for(const Point_with_normal& p : points) {
-    if(!std::isfinite(p.first.x()) || !std::isfinite(p.first.y()) || !std::isfinite(p.first.z()))
-      fail(path + " has a non-finite point coordinate");
-    if(!std::isfinite(p.second.x()) || !std::isfinite(p.second.y()) || !std::isfinite(p.second.z()))
-      fail(path + " has a non-finite normal");
-    has_normals = has_normals && p.second.squared_length() > 0;
-  }
-  if(points.size() < 20)
-    fail(path + " has too few points (" + std::to_string(points.size()) + ")");
-  if(!has_normals) {
-    if(!quiet)
-      std::fprintf(stderr, "detect_symmetries: %s has no normals for every point: estimating and orienting them\n",
-                   path.c_str());
-    CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(points, 18, np);
-    const std::size_t read = points.size();
-    points.erase(SD::orient_normals_per_component<CGAL::Parallel_if_available_tag>(points, 18, np), points.end());
-    if(!quiet && points.size() < read)
-      std::fprintf(stderr, "detect_symmetries: %zu points of %s left unoriented, dropped\n", read - points.size(),
-                   path.c_str());
-    if(points.size() < 20)
-      fail("cannot orient the normals of " + path);
-  }
-  return points;
-}
-
-// A mesh (.off/.ply/.obj/.stl with faces), or else a point set (.xyz/.pwn,
-// or .ply/.off without faces).
-// CGAL's readers print their own diagnostics on std::cerr; the program's
-// contract is one line of its own, so they are held back while reading.
-struct Quiet_cerr
-{
-  std::ostringstream sink;
-  std::streambuf* saved = std::cerr.rdbuf(sink.rdbuf());
-  ~Quiet_cerr() { std::cerr.rdbuf(saved); }
-};
-
-void read_input(const std::string& path, Mesh& mesh, Point_set& points, bool quiet)
-{
-  Quiet_cerr silence;
-  if(!std::ifstream(path))
-    fail("cannot open " + path);
-  const std::string ext = extension(path);
-  if(ext == "xyz" || ext == "pwn") {
-    points = read_points(path, quiet);
-    return;
-  }
-  // The plain reader is fast; the repairing one only when it fails (ARCHITECTURE.md).
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh)) {
-    mesh.clear();
-    if(!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(path, mesh) || is_empty(mesh))
-      mesh.clear();
-  }
-  if(num_faces(mesh) == 0) {
-    // vertices without faces (or a PLY the mesh reader refused): a point set
-    if(!(ext == "ply" || (ext == "off" && !is_empty(mesh))))
-      fail(is_empty(mesh) ? "cannot read a polygon mesh from " + path : path + " has no faces");
-    mesh.clear();
-    points = read_points(path, quiet);
-    return;
-  }
-  for(auto v : mesh.vertices()) {
-    const K::Point_3& p = mesh.point(v);
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      fail(path + " has a non-finite vertex coordinate");
-  }
-  if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
-    fail("cannot triangulate the faces of " + path);
-}
-
-// The input's extent must leave room for the fourth powers of its lengths
-// (squared areas) in double precision: a diagonal of 1e-80 or 1e80 makes
-// them underflow or overflow (the library then sees a surface of zero or
-// infinite area), and a fine tessellation of it sooner. A diagonal of 0
-// (one point) is the library's to reject.
-void check_extent(const std::string& path, const Mesh& mesh, const Point_set& points)
-{
-  CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  for(const Point_with_normal& p : points)
-    box += p.first.bbox();
-  const Eigen::Vector3d extent(box.x_span(), box.y_span(), box.z_span());
-  const double largest = extent.maxCoeff(); // scaled, so that 1e200 does not overflow
-  const double diagonal = largest > 0 ? largest * (extent / largest).norm() : 0.;
-  if(diagonal > 0 && !(diagonal >= 1e-50 && diagonal <= 1e50)) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", diagonal);
-    fail(path + " spans " + text + " (bounding-box diagonal), outside [1e-50, 1e50]: "
-         "its squared areas would underflow or overflow in double precision; rescale it");
-  }
-}
-
 // ---- JSON ---------------------------------------------------------------------
 
 std::string num(double x)
@@ -343,6 +237,8 @@ std::string quoted(const std::string& text)
 int main(int argc, char** argv)
 {
   const Options options = parse(argc, argv);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   const auto start = std::chrono::steady_clock::now();
   try {
     Mesh mesh;
@@ -357,6 +253,7 @@ int main(int argc, char** argv)
       read_input(path, mesh, points, options.quiet);
       check_extent(path, mesh, points);
     }
+    stop_if_interrupted();
 
     int threads = options.threads > 0 ? options.threads
                                       : static_cast<int>((std::max)(1u, std::thread::hardware_concurrency()));
@@ -374,7 +271,7 @@ int main(int argc, char** argv)
       if(!options.quiet && percent != shown && isatty_stderr())
         std::fprintf(stderr, "\rdetect_symmetries: %3d%%", percent);
       shown = percent;
-      return true;
+      return !interrupted;
     };
     std::vector<SD::Symmetry> symmetries;
     SD::Detection_statistics stats;
@@ -390,6 +287,7 @@ int main(int argc, char** argv)
           np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
               .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()),
           &stats);
+    stop_if_interrupted();
     std::vector<SD::Orbit> orbits;
     const auto orbits_start = std::chrono::steady_clock::now();
     if(options.orbits)
@@ -411,6 +309,7 @@ int main(int argc, char** argv)
               .random_seed(options.seed));
     const double group_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - group_start).count();
+    stop_if_interrupted();
     if(!options.quiet && isatty_stderr())
       std::fprintf(stderr, "\n");
     const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -579,6 +478,9 @@ int main(int argc, char** argv)
         if(!(out << j.str()) || !out.flush())
           fail("cannot write " + options.json);
       }
+      if(interrupted)
+        std::remove(temporary.c_str());
+      stop_if_interrupted();
       if(std::rename(temporary.c_str(), options.json.c_str()) != 0) {
         std::remove(temporary.c_str());
         fail("cannot write " + options.json);

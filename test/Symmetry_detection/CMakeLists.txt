@@ -32,3 +32,32 @@ if(TARGET detect_symmetries)
 endif()
 
 sd_test(test_orbits test_orbits.cpp)
+
+# The fuzz target of the program's input path and of the library
+# (fuzz_detect_symmetries.cpp, with the program's read_input.h): its corpus
+# and seeded mutations of it, driven by fuzz_replay.cpp; built with
+# libFuzzer instead by scripts/fuzz.sh (-DSYMMETRY_DETECTION_FUZZ=ON, Clang).
+add_executable(fuzz_replay fuzz_replay.cpp fuzz_detect_symmetries.cpp)
+sd_program(fuzz_replay)
+target_include_directories(fuzz_replay PRIVATE ${CMAKE_SOURCE_DIR}/examples/Symmetry_detection)
+# (400 mutations take about 20 s; the sanitized build is about 10 times slower)
+if(SYMMETRY_DETECTION_SANITIZE)
+  set(fuzz_mutations 60)
+else()
+  set(fuzz_mutations 400)
+endif()
+add_test(NAME fuzz_corpus_and_mutations
+         COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus --mutations ${fuzz_mutations} --seed 1
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+option(SYMMETRY_DETECTION_FUZZ "Build the libFuzzer target fuzz_detect_symmetries (Clang)" OFF)
+if(SYMMETRY_DETECTION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SYMMETRY_DETECTION_FUZZ needs Clang (libFuzzer)")
+  endif()
+  add_executable(fuzz_detect_symmetries fuzz_detect_symmetries.cpp)
+  sd_program(fuzz_detect_symmetries)
+  target_include_directories(fuzz_detect_symmetries PRIVATE ${CMAKE_SOURCE_DIR}/examples/Symmetry_detection)
+  target_compile_options(fuzz_detect_symmetries PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_detect_symmetries PRIVATE -fsanitize=fuzzer)
+endif()

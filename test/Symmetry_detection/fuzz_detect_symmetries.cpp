@@ -1,0 +1,140 @@
+// Fuzz target of the command-line program's path (libFuzzer's entry point;
+// fuzz_replay.cpp drives it without libFuzzer). The first byte of an input
+// chooses what the rest is:
+//   0-5  a file (.off, .ply, .obj, .stl, .xyz, .pwn) read as the program
+//        reads it (read_input.h), then checked as it checks it;
+//   6-7  a mesh (6) or a point set with normals (7) decoded from the bytes:
+//        a scale exponent, then 16-bit coordinates (and 8-bit normals, or
+//        8-bit vertex indices of triangles), given to the library as is.
+// What was read or decoded, if small enough, then goes through the
+// program's stages: detect_symmetries(), find_orbits(), find_symmetry_group().
+// A clean end is no exception or a std::exception with a message (the
+// library's and the program's errors); a crash, a hang or a sanitizer
+// report is a bug.
+#include "read_input.h"
+#include "allocation_cap.h" // the program's allocation functions
+
+#include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+
+using namespace detect_symmetries_program;
+
+// inputs larger than this are read but not detected on: the fuzzer looks
+// for bugs, not for slow inputs, and needs many runs a second
+const std::size_t largest_detection = 600;
+
+const char* const file_formats[] = {"off", "ply", "obj", "stl", "xyz", "pwn"};
+
+// the bytes as a file of the chosen format, in the process's own place (the
+// fuzzer may run several processes), removed at the end of the run
+struct File
+{
+  std::string path;
+  File(const std::uint8_t* data, std::size_t size, const char* format)
+      : path((::access("/dev/shm", W_OK) == 0 ? std::string("/dev/shm") : std::string("/tmp")) +
+             "/fuzz_detect_symmetries_" + std::to_string(::getpid()) + "." + format)
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  ~File() { std::remove(path.c_str()); }
+};
+
+struct Bytes
+{
+  const std::uint8_t* data;
+  std::size_t size, at = 0;
+  bool left(std::size_t n) const { return size - at >= n; }
+  std::uint8_t byte() { return left(1) ? data[at++] : 0; }
+  double coordinate(double unit)
+  {
+    const std::int16_t v = static_cast<std::int16_t>(byte() | (byte() << 8));
+    return v * unit;
+  }
+};
+
+// 6: [exponent] [n] n x (x, y, z: 16 bits) then triangles of 3 indices mod n;
+// 7: [exponent] [n] n x (x, y, z: 16 bits, normal: 3 x 8 bits)
+void decode(Bytes bytes, bool point_set, Mesh& mesh, Point_set& points)
+{
+  const double unit = std::ldexp(1., static_cast<int>(bytes.byte()) - 128);
+  const std::size_t n = bytes.byte() + 1;
+  std::vector<Mesh::Vertex_index> vertices;
+  for(std::size_t k = 0; k < n && bytes.left(6); ++k) {
+    const K::Point_3 p(bytes.coordinate(unit), bytes.coordinate(unit), bytes.coordinate(unit));
+    if(point_set) {
+      const double nx = static_cast<std::int8_t>(bytes.byte()), ny = static_cast<std::int8_t>(bytes.byte()),
+                   nz = static_cast<std::int8_t>(bytes.byte());
+      points.emplace_back(p, K::Vector_3(nx, ny, nz));
+    } else
+      vertices.push_back(mesh.add_vertex(p));
+  }
+  while(!point_set && !vertices.empty() && bytes.left(3)) {
+    const Mesh::Vertex_index a = vertices[bytes.byte() % vertices.size()], b = vertices[bytes.byte() % vertices.size()],
+                             c = vertices[bytes.byte() % vertices.size()];
+    if(a != b && b != c && a != c)
+      mesh.add_face(a, b, c); // refused (a null face) where it would not be manifold
+  }
+}
+
+// the program's stages after reading, on 2 threads as on a user's machine
+void run_stages(const Mesh& mesh, const Point_set& points)
+{
+  std::vector<SD::Symmetry> symmetries;
+  SD::Detection_statistics stats;
+  const auto np = CGAL::parameters::number_of_samples(60).random_seed(1);
+  if(points.empty())
+    SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
+  else
+    SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
+        points, std::back_inserter(symmetries),
+        np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()),
+        &stats);
+  std::vector<SD::Orbit> orbits;
+  SD::find_orbits(symmetries, stats, std::back_inserter(orbits), CGAL::parameters::random_seed(1));
+  if(points.empty())
+    SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats, CGAL::parameters::random_seed(1));
+  else
+    SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
+        points, symmetries, stats,
+        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
+            .random_seed(1));
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  if(size == 0)
+    return 0;
+  Mesh mesh;
+  Point_set points;
+  try {
+    const unsigned kind = data[0] % 8;
+    if(kind < 6) {
+      const File file(data + 1, size - 1, file_formats[kind]);
+      read_input(file.path, mesh, points, true);
+      check_extent(file.path, mesh, points);
+    } else
+      decode(Bytes{data + 1, size - 1}, kind == 7, mesh, points);
+    if(num_faces(mesh) + points.size() <= largest_detection)
+      run_stages(mesh, points);
+  } catch(const std::exception&) {
+    // a clean error: what the program reports in one line
+  }
+  return 0;
+}
