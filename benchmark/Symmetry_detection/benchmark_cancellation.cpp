@@ -11,6 +11,7 @@
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 
 #include "scenes.h" // the tests' procedural meshes
+#include "wavy_height_field.h"
 #include "test_util.h"
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -30,28 +31,6 @@ typedef std::chrono::steady_clock Clock;
 static double ms(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-// An n x n grid of the unit square lifted by products of sines (as in
-// benchmark_pipeline): 2 n^2 triangles, many near-symmetries.
-static Mesh wavy_height_field(int n)
-{
-  Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i) {
-      const double x = double(i) / n, y = double(j) / n;
-      const double z = 0.03 * std::sin(2 * M_PI * 3.3 * x + 0.7) * std::cos(2 * M_PI * 2.1 * y + 0.3) +
-                       0.02 * std::sin(2 * M_PI * 1.3 * (x + y));
-      v.push_back(m.add_vertex(sd_test::K::Point_3(x, y, z)));
-    }
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.add_face(v[a], v[b], v[d]);
-      m.add_face(v[a], v[d], v[c]);
-    }
-  return m;
 }
 
 // one uncancelled run: the callback's calls (time, progress) and the total

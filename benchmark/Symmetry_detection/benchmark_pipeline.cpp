@@ -11,6 +11,7 @@
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #include "scenes.h" // the tests' procedural meshes
+#include "wavy_height_field.h"
 #include "test_util.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -36,28 +37,6 @@ typedef CGAL::Parallel_if_available_tag Par;
 static double since(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-// An n x n grid of the unit square, lifted by two products of sines (no
-// exact symmetry, many near ones): 2 n^2 triangles.
-static Mesh wavy_height_field(int n)
-{
-  Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i) {
-      const double x = double(i) / n, y = double(j) / n;
-      const double z = 0.03 * std::sin(2 * M_PI * 3.3 * x + 0.7) * std::cos(2 * M_PI * 2.1 * y + 0.3) +
-                       0.02 * std::sin(2 * M_PI * 1.3 * (x + y));
-      v.push_back(m.add_vertex(sd_test::K::Point_3(x, y, z)));
-    }
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.add_face(v[a], v[b], v[d]);
-      m.add_face(v[a], v[d], v[c]);
-    }
-  return m;
 }
 
 // The floor, in ms: parsing the mesh from OFF text, building its AABB tree
