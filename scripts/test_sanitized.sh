@@ -4,7 +4,8 @@
 # any report aborts the program, which fails its test. The slow detection
 # suites (test_symmetries, test_orbits: most of the 9 minutes of the whole
 # suite without sanitizers, several times that with them) are left out;
-# test_detection runs the pipeline's stages on small inputs, and the
+# test_detection runs the pipeline's stages on small inputs, the fuzz
+# replay the readers and the pipeline on mutated small files, and the
 # command-line tests run the whole pipeline on the built-in scene, on a
 # CGAL point set and on bad input.
 set -euo pipefail
@@ -13,7 +14,7 @@ cd "$(dirname "$0")/.."
 # then compiles in under 4 minutes instead of 8 (-O2 -g)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DSYMMETRY_DETECTION_SANITIZE=address,undefined -DSYMMETRY_DETECTION_BUILD_BENCHMARKS=OFF >/dev/null
-# one target that depends on the three, so that they build in parallel
+# one target that depends on the four, so that they build in parallel
 cmake --build build-sanitize -j2 --target sanitized_checks
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

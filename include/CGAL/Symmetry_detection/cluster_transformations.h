@@ -99,7 +99,8 @@ struct Vote_index
       for(std::size_t k = 0; k < ids.size(); k += stride)
         keys.push_back(key(logs[ids[k]], 1., ids[k]));
       levels.push_back(std::make_unique<Tree>(keys.begin(), keys.end()));
-      levels.back()->build();
+      if(!keys.empty()) // (CGAL's build binds a reference to the first of no points: undefined)
+        levels.back()->build();
       if(keys.size() <= cap)
         break;
     }
@@ -110,6 +111,8 @@ struct Vote_index
   template <class Log, class F>
   std::size_t visit(const Log& x, double radius, std::size_t level, const F& f) const
   {
+    if(levels[level]->empty()) // (a search would build it)
+      return 0;
     const Key plus = key(x, 1., 0), minus = key(x, -1., 0);
     const double r2 = radius * radius;
     std::size_t count = 0;
