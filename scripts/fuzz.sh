@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 jobs=${2:-1}
 if ! command -v clang++ >/dev/null; then
-  apt-get install -y --no-install-recommends clang >/dev/null
+  apt-get update >/dev/null && apt-get install -y --no-install-recommends clang >/dev/null
 fi
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DSYMMETRY_DETECTION_SANITIZE=address,undefined \
