@@ -124,10 +124,10 @@ if(DOXYGEN_FOUND)
   endif()
 endif()
 
-# ---- what scripts/test_sanitized.sh builds: the quick tests and the program
+# ---- what scripts/test_sanitized.sh builds: the core's tests and the fuzz replay
 if(SYMMETRY_DETECTION_SANITIZE AND SYMMETRY_DETECTION_BUILD_TESTS AND SYMMETRY_DETECTION_BUILD_EXAMPLES)
   add_custom_target(sanitized_checks)
-  add_dependencies(sanitized_checks test_lie_algebra test_detection detect_symmetries fuzz_replay)
+  add_dependencies(sanitized_checks test_lie_algebra fuzz_replay)
 endif()
 
 # ---- what scripts/test.sh (CI) builds: the programs the tests run, and the

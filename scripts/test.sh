@@ -2,12 +2,23 @@
 # Sets up, builds the tests and the examples (scripts/build.sh builds the
 # benchmarks too: no test runs them, and CI's time is bounded) and runs every
 # test with CTest, the documentation check and the consumer project
-# included; then the quick tests and the command-line program again, built
-# with AddressSanitizer and UndefinedBehaviorSanitizer
-# (scripts/test_sanitized.sh).
+# included; then the core's tests and the fuzz replay again, built with
+# AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test_sanitized.sh).
+# The sanitized build runs on one core while the suite runs: CI's time is
+# what both take together.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh --target test_programs
-ctest --test-dir build --output-on-failure -j2
-bash scripts/test_sanitized.sh
+sanitized_log=build/sanitized_build.log
+SANITIZE_JOBS=1 bash scripts/test_sanitized.sh build >"$sanitized_log" 2>&1 &
+sanitized_build=$!
+status=0
+ctest --test-dir build --output-on-failure -j2 || status=$?
+if ! wait "$sanitized_build"; then
+  cat "$sanitized_log"
+  echo "test: the sanitized build failed (log above)" >&2
+  exit 1
+fi
+[ "$status" -eq 0 ] || exit "$status"
+bash scripts/test_sanitized.sh run

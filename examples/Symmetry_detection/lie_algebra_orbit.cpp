@@ -6,7 +6,12 @@
 // adjoint-invariant metric (eq. 10) does not notice, the weighted Euclidean
 // one does, and the point-to-orbit distance (eq. 13) stays zero.
 
-#include <CGAL/Symmetry_detection.h>
+#include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
+#include <CGAL/Symmetry_detection/Orbit_projection.h>
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
+#include <CGAL/Symmetry_detection/Weighted_euclidean_metric.h>
+#include <CGAL/Symmetry_detection/adjoint.h>
 
 #include <cstdio>
 #include <vector>

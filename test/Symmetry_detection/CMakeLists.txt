@@ -40,14 +40,17 @@ sd_test(test_orbits test_orbits.cpp)
 add_executable(fuzz_replay fuzz_replay.cpp fuzz_detect_symmetries.cpp)
 sd_program(fuzz_replay)
 target_include_directories(fuzz_replay PRIVATE ${CMAKE_SOURCE_DIR}/examples/Symmetry_detection)
-# (400 mutations take about 20 s; the sanitized build is about 10 times slower)
+# (400 mutations take about 4 s; the sanitized build is about 10 times
+# slower, and replays other mutations: another seed)
 if(SYMMETRY_DETECTION_SANITIZE)
-  set(fuzz_mutations 60)
+  set(fuzz_mutations 200)
+  set(fuzz_seed 2)
 else()
   set(fuzz_mutations 400)
+  set(fuzz_seed 1)
 endif()
 add_test(NAME fuzz_corpus_and_mutations
-         COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus --mutations ${fuzz_mutations} --seed 1
+         COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus --mutations ${fuzz_mutations} --seed ${fuzz_seed}
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 option(SYMMETRY_DETECTION_FUZZ "Build the libFuzzer target fuzz_detect_symmetries (Clang)" OFF)

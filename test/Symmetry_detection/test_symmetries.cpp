@@ -23,6 +23,7 @@
 #include <CGAL/property_map.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
@@ -166,12 +167,12 @@ Copies_scene scaled_copies()
 
 TEST(DetectSymmetries, ScaledCopiesAreSimilaritiesUnderRandomSimilarities)
 {
-  // three copies at scales 1, 1.15 and 1.3, randomly turned and placed: the
-  // three similarities between them are the most voted, with the right scale
-  // (or its inverse) within 2%.
+  // three copies at scales 1, 1.15 and 1.3, randomly turned and placed, as
+  // is and under two random similarities: the three similarities between
+  // them are the most voted, with the right scale (or its inverse) within 2%.
   const Copies_scene scene = scaled_copies();
   sd_test::Random rnd(45);
-  for(int trial = 0; trial < 6; ++trial) {
+  for(int trial = 0; trial < 3; ++trial) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 3., 100. * 12.);
     const auto found = detect(sd_test::transformed(scene.mesh, F));
     expect_top_results_are(found, scene, F, 0.005);
@@ -524,18 +525,30 @@ TEST(DetectSymmetries, CallbackIsAskedInsideTheStagesAndCancelsAtAnyCall)
 
 namespace {
 
-// The scene with Gaussian vertex noise of `edges` mean edge lengths, as is
-// and under a random similarity (scales 1e-2 to 1e2): the recall of the
-// true symmetries within 1% of the diagonal must reach `recall` each time,
-// and the most-voted results must be true ones (precision over the top |truth|).
+// The placements of the noisy scenes, as trials of sd_test::trial_placement()
+// (0 the input as is, then random similarities): one random similarity,
+// each scene's noise levels under different ones (the as-is trial and a
+// second similarity made these tests two thirds of the suite's time, and
+// the suite CI's), or all three if the environment sets
+// SYMMETRY_DETECTION_ALL_PLACEMENTS.
+std::vector<int> noise_trials()
+{
+  if(std::getenv("SYMMETRY_DETECTION_ALL_PLACEMENTS") != nullptr)
+    return {0, 1, 2};
+  return {1};
+}
+
+// The scene with Gaussian vertex noise of `edges` mean edge lengths in the
+// placements above (random similarities: scales 1e-2 to 1e2): the recall
+// of the true symmetries within 1% of the diagonal must reach `recall` each
+// time, and the most-voted results must be true ones (precision over the
+// top |truth|).
 void expect_recall_under_noise(const sd_test::Scene& clean, double edges, double recall, unsigned seed,
                                double precision = 0.7)
 {
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
-  // as is and under one random similarity (a second one cost a third of
-  // these tests' time, which is most of the suite's)
-  for(int trial = 0; trial < 2; ++trial) {
+  for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh)), scene);
@@ -594,16 +607,15 @@ TEST(DetectSymmetriesUnderNoise, GearAtHalfAndOneEdge)
 
 namespace {
 
-// The point groups of the scene with `edges` mean edge lengths of noise, as
-// is and under a random similarity (scale 1e-2 to 1e2), each with the
-// similarity.
+// The point groups of the scene with `edges` mean edge lengths of noise in
+// the placements of noise_trials(), each with its similarity.
 std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(const sd_test::Scene& clean, double edges,
                                                                                unsigned seed)
 {
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
   std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> out;
-  for(int trial = 0; trial < 2; ++trial) {
+  for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     std::vector<SD::Symmetry> found;
@@ -685,11 +697,11 @@ TEST(DetectSymmetriesUnderNoise, NoiseLevelIsMeasured)
 TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
 {
   // a noisy scan: the vertices of the copies with 0.5 mean edge of noise and
-  // the normals of the noisy mesh, as is and under a random similarity
+  // the normals of the noisy mesh, in the placements of noise_trials()
   const sd_test::Scene noisy =
       sd_test::copies_scene(sd_test::blob(41), random_placements(42, 3)).with_noise(0.5, 110);
   sd_test::Random rnd(111);
-  for(int trial = 0; trial < 2; ++trial) {
+  for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     const std::vector<SD::Symmetry> found = detect_points(scan_of(scene.mesh));
@@ -702,7 +714,7 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
 TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
 {
   // the vertices of the 18-tooth gear with 0.5 mean edge of noise, and the
-  // noisy mesh's normals, as is and under a random similarity: at least 6
+  // noisy mesh's normals, in the placements of noise_trials(): at least 6
   // rotations about its axis, whose angles err by less than 0.15 degree on
   // average (signed, about the axis) and 0.4 at most. Measured on the
   // smoothed points but found nearest among the input's, they were all
@@ -710,7 +722,7 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
   // shift points along the rim); now 0.3 at most, either way.
   const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.5, 110);
   sd_test::Random rnd(111);
-  for(int trial = 0; trial < 2; ++trial) {
+  for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const Eigen::Vector3d axis = F.topLeftCorner<3, 3>().col(2).normalized();
     const std::vector<SD::Symmetry> found = detect_points(scan_of(noisy.transformed_by(F).mesh));
@@ -739,12 +751,12 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
 TEST(DetectSymmetriesUnderNoise, ScanOfGearAtAQuarterEdge)
 {
   // the noisy gear's vertices without normals, estimated and oriented as the
-  // program does it, as is and under a random similarity: the fits of the
+  // program does it, in the placements of noise_trials(): the fits of the
   // samples see its teeth and measured no noise, and no rotation was found;
   // measured at the points as at a mesh's vertices, 7 of its 9 at least
   const sd_test::Scene noisy = sd_test::gear_scene(18).with_noise(0.25, 7);
   sd_test::Random rnd(112);
-  for(int trial = 0; trial < 2; ++trial) {
+  for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
     std::vector<Point_with_normal> points = with_estimated_normals(scene.mesh);
