@@ -13,6 +13,7 @@
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
+#include <CGAL/exceptions.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -488,6 +489,9 @@ int main(int argc, char** argv)
     }
   } catch(const std::bad_alloc&) {
     fail("out of memory (fewer --samples need less)");
+  } catch(const CGAL::Failure_exception& e) {
+    // a debug build's precondition (what() spans five lines)
+    fail(e.message().empty() ? "CGAL " + e.expression() + " failed" : e.message());
   } catch(const std::exception& e) {
     fail(e.what());
   }

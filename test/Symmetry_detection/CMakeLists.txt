@@ -10,6 +10,10 @@ function(sd_test name)
 endfunction()
 
 sd_test(test_lie_algebra test_lie_algebra.cpp)
+# with CGAL's preconditions and assertions on, as in a debug build: its tests
+# see the package's preconditions as CGAL failures, the others as
+# std::invalid_argument (release)
+target_compile_definitions(test_lie_algebra PRIVATE CGAL_DEBUG)
 
 add_test(NAME consumer_project_builds_against_installed_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

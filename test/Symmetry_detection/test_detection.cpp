@@ -9,6 +9,7 @@
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/surface_components.h>
 
+#include "expect_precondition.h"
 #include "ground_truth.h"
 #include "scenes.h"
 #include "test_util.h"
@@ -290,26 +291,52 @@ TEST(SampleSurface, RealMeshFromCgalDataSet)
 
 TEST(SampleSurface, RejectsBadInput)
 {
+  // (as a release build checks them: std::invalid_argument, see expect_precondition.h)
   Mesh empty;
-  EXPECT_THROW(SD::sample_surface(empty), std::invalid_argument);
+  sd_test::expect_precondition([&] { SD::sample_surface(empty); }, "sample_surface: the mesh has no face");
 
   Mesh quad;
   quad.add_face(quad.add_vertex({0, 0, 0}), quad.add_vertex({1, 0, 0}), quad.add_vertex({1, 1, 0}),
                 quad.add_vertex({0, 1, 0}));
-  EXPECT_THROW(SD::sample_surface(quad), std::invalid_argument);
+  sd_test::expect_precondition([&] { SD::sample_surface(quad); },
+                               "sample_surface: the mesh has a face that is not a triangle");
 
   Mesh flat_zero;
   flat_zero.add_face(flat_zero.add_vertex({0, 0, 0}), flat_zero.add_vertex({1, 0, 0}), flat_zero.add_vertex({2, 0, 0}));
-  EXPECT_THROW(SD::sample_surface(flat_zero), std::invalid_argument);
+  sd_test::expect_precondition([&] { SD::sample_surface(flat_zero); },
+                               "sample_surface: the surface has zero (or non-finite) area");
 
   Mesh nan = sd_test::torus(2, 1, 12, 6);
   nan.point(*nan.vertices().begin()) = sd_test::K::Point_3(std::nan(""), 0, 0);
-  EXPECT_THROW(SD::sample_surface(nan), std::invalid_argument);
+  sd_test::expect_precondition([&] { SD::sample_surface(nan); },
+                               "sample_surface: the mesh has a non-finite vertex coordinate");
 
   const Mesh ok = sd_test::torus(2, 1, 12, 6);
-  EXPECT_THROW(SD::sample_surface(ok, SDP::number_of_samples(0)), std::invalid_argument);
-  EXPECT_THROW(SD::sample_surface(ok, SDP::umbilic_ratio(1.5)), std::invalid_argument);
-  EXPECT_THROW(SD::sample_surface(ok, SDP::number_of_neighbors(3)), std::invalid_argument);
+  sd_test::expect_precondition([&] { SD::sample_surface(ok, SDP::number_of_samples(0)); },
+                               "sample_surface: number_of_samples must be positive");
+  sd_test::expect_precondition([&] { SD::sample_surface(ok, SDP::umbilic_ratio(1.5)); },
+                               "sample_surface: umbilic_ratio must be in (0, 1]");
+  sd_test::expect_precondition([&] { SD::sample_surface(ok, SDP::number_of_neighbors(3)); },
+                               "sample_surface: number_of_neighbors is too small");
+  sd_test::expect_precondition([&] { SD::sample_surface(ok, SDP::sharp_angle(std::nan(""))); },
+                               "sample_surface: sharp_angle must be in (0, 180) degrees");
+
+  // the stages after sampling, on their own parameters and input
+  const SD::Sample_set samples = SD::sample_surface(ok, SDP::number_of_samples(200));
+  sd_test::expect_precondition([&] { SD::pair_samples(samples, SDP::alignment_tolerance(0.)); },
+                               "pair_samples: tolerances must be positive");
+  sd_test::expect_precondition([&] { SD::pair_samples(SD::Sample_set()); },
+                               "pair_samples: the sample set has no scale or support");
+  const SD::Transformation_cloud cloud = SD::pair_samples(samples);
+  sd_test::expect_precondition([&] { SD::cluster_transformations(cloud, SDP::kernel_size_ratio(2.)); },
+                               "cluster_transformations: kernel_size_ratio must be in (0, 1]");
+  sd_test::expect_precondition([&] { SD::cluster_transformations(cloud, SDP::number_of_seeds(0)); },
+                               "cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
+  // and Sim3_log_map::log() as a release build checks it (test_lie_algebra: a debug build)
+  Eigen::Matrix4d reflection = Eigen::Matrix4d::Identity();
+  reflection(0, 0) = -1;
+  sd_test::expect_precondition([&] { SD::Sim3_log_map<>().log(reflection); },
+                               "Sim3 log: orientation-reversing matrix");
 }
 
 TEST(SampleSurface, OneTriangleIsBoundedAndFlat)

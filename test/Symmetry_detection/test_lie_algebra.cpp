@@ -3,8 +3,15 @@
 // plus explicit edge cases (identity, tiny angles, angles at and near pi,
 // extreme scales, large translations).
 
-#include <CGAL/Symmetry_detection.h>
+// the core alone (the whole package takes minutes to compile)
+#include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
+#include <CGAL/Symmetry_detection/Orbit_projection.h>
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
+#include <CGAL/Symmetry_detection/Weighted_euclidean_metric.h>
+#include <CGAL/Symmetry_detection/adjoint.h>
 
+#include "expect_precondition.h"
 #include "test_util.h"
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -128,23 +135,27 @@ TEST(Sim3LogMap, AngleNearPiKeepsAxis)
   }
 }
 
+// (this program is built with CGAL_DEBUG: its preconditions are CGAL's, as
+// in a debug build; the other tests see them as a release build does)
 TEST(Sim3LogMap, RejectsNonSimilarities)
 {
+  ASSERT_TRUE(CGAL_PRECONDITIONS_ENABLED);
   Matrix4d reflection = Matrix4d::Identity();
   reflection(0, 0) = -1;
-  EXPECT_THROW(lie.log(reflection), std::invalid_argument);
+  sd_test::expect_precondition([&] { lie.log(reflection); }, "Sim3 log: orientation-reversing matrix");
   Matrix4d shear = Matrix4d::Identity();
   shear(0, 1) = 0.3;
-  EXPECT_THROW(lie.log(shear), std::invalid_argument);
+  sd_test::expect_precondition([&] { lie.log(shear); }, "Sim3 log: 3x3 block is not a uniform scale times a rotation");
   Matrix4d singular = Matrix4d::Identity();
   singular(2, 2) = 0;
-  EXPECT_THROW(lie.log(singular), std::invalid_argument);
+  sd_test::expect_precondition([&] { lie.log(singular); }, "Sim3 log: singular matrix");
   Matrix4d nan = Matrix4d::Identity();
   nan(1, 3) = std::nan("");
-  EXPECT_THROW(lie.log(nan), std::invalid_argument);
+  sd_test::expect_precondition([&] { lie.log(nan); }, "Sim3 log: matrix has non-finite entries");
   Matrix4d projective = Matrix4d::Identity();
   projective(3, 0) = 1;
-  EXPECT_THROW(lie.log(projective), std::invalid_argument);
+  sd_test::expect_precondition([&] { lie.log(projective); }, "Sim3 log: last row must be (0 0 0 1)");
+  sd_test::expect_precondition([&] { SD::adjoint_matrix(reflection); }, "Sim3 log: orientation-reversing matrix");
 }
 
 TEST(Sim3LogMap, AcceptsCgalTransformations)
@@ -329,9 +340,12 @@ TEST(Metrics, LowerBoundAndInverseAwareSymmetry)
 
 TEST(Metrics, RejectBadWeights)
 {
-  EXPECT_THROW(SD::Adjoint_invariant_metric<>(0, 1, 1), std::invalid_argument);
-  EXPECT_THROW(SD::Adjoint_invariant_metric<>(1, 1, 1, -1), std::invalid_argument);
-  EXPECT_THROW(SD::Weighted_euclidean_metric<>(1, std::nan(""), 1), std::invalid_argument);
+  sd_test::expect_precondition([] { SD::Adjoint_invariant_metric<>(0, 1, 1); },
+                               "Adjoint_invariant_metric: alpha, beta, gamma must be positive and finite");
+  sd_test::expect_precondition([] { SD::Adjoint_invariant_metric<>(1, 1, 1, -1); },
+                               "Adjoint_invariant_metric: epsilon must be non-negative and finite");
+  sd_test::expect_precondition([] { SD::Weighted_euclidean_metric<>(1, std::nan(""), 1); },
+                               "Weighted_euclidean_metric: alpha, beta, gamma must be positive and finite");
 }
 
 // ---- point-to-orbit distance ---------------------------------------------

@@ -5,6 +5,7 @@
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 
 #include "scenes.h"
+#include "expect_precondition.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -134,9 +135,12 @@ TEST(OrbitRansac, FindsLinesAndAPlaneAmongOutliers)
       ++seen[i];
   for(int s : seen)
     EXPECT_EQ(s, 1);
-  EXPECT_THROW(SD::Orbit_ransac<>(metric, 0.), std::invalid_argument);
-  EXPECT_THROW(SD::Orbit_ransac<>(metric, 1., 4), std::invalid_argument);
-  EXPECT_THROW(ransac.detect(points, std::vector<double>(2, 1.), std::back_inserter(found)), std::invalid_argument);
+  sd_test::expect_precondition([&] { SD::Orbit_ransac<>(metric, 0.); },
+                               "Orbit_ransac: the threshold must be positive and finite");
+  sd_test::expect_precondition([&] { SD::Orbit_ransac<>(metric, 1., 4); },
+                               "Orbit_ransac: the maximum dimension must be 1, 2 or 3");
+  sd_test::expect_precondition([&] { ransac.detect(points, std::vector<double>(2, 1.), std::back_inserter(found)); },
+                               "Orbit_ransac: one weight per point");
 }
 
 // ---- end to end ------------------------------------------------------------------

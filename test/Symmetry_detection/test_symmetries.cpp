@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/orient_normals.h>
 
 #include "brute_force_group.h"
+#include "expect_precondition.h"
 #include "ground_truth.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -267,12 +268,33 @@ TEST(DetectSymmetries, PointSetNeedsValidNormals)
   const auto np = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
                       .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
   std::vector<SD::Symmetry> found;
-  EXPECT_THROW(SD::detect_symmetries(points, std::back_inserter(found), np), std::invalid_argument);
+  const auto detect = [&] { SD::detect_symmetries(points, std::back_inserter(found), np); };
+  sd_test::expect_precondition(detect, "sample_surface: the point set is empty");
   for(int k = 0; k < 100; ++k)
     points.emplace_back(sd_test::K::Point_3(k, k % 7, k % 3), sd_test::K::Vector_3(0, 0, k % 2));
-  EXPECT_THROW(SD::detect_symmetries(points, std::back_inserter(found), np), std::invalid_argument);
+  sd_test::expect_precondition(detect, "sample_surface: a point has a zero normal");
   points.assign(100, Point_with_normal(sd_test::K::Point_3(1, 2, 3), sd_test::K::Vector_3(0, 0, 1)));
-  EXPECT_THROW(SD::detect_symmetries(points, std::back_inserter(found), np), std::invalid_argument);
+  sd_test::expect_precondition(detect, "sample_surface: the points span no area");
+}
+
+TEST(DetectSymmetries, RejectsParametersOutOfRange)
+{
+  // before any work: the parameters of the detection and of the group stage
+  const Mesh mesh = sd_test::torus(2, 1, 12, 6);
+  std::vector<SD::Symmetry> found;
+  for(double ratio : {-0.1, 1.5, std::nan("")})
+    sd_test::expect_precondition(
+        [&] { SD::detect_symmetries(mesh, std::back_inserter(found), SDP::minimum_area_ratio(ratio)); },
+        "detect_symmetries: minimum_area_ratio must be in [0, 1]");
+  EXPECT_TRUE(found.empty());
+  SD::Detection_statistics stats;
+  stats.tolerance = 0.01;
+  for(double ratio : {0., 1.5})
+    sd_test::expect_precondition([&] { SD::find_symmetry_group(mesh, found, stats, SDP::global_area_ratio(ratio)); },
+                                 "find_symmetry_group: global_area_ratio must be in (0, 1]");
+  std::vector<SD::Symmetry> one(1);
+  sd_test::expect_precondition([&] { SD::find_symmetry_group(mesh, one, SD::Detection_statistics()); },
+                               "find_symmetry_group: the statistics of detect_symmetries() are needed");
 }
 
 TEST(DetectSymmetries, MirrorPairIsOneReflection)

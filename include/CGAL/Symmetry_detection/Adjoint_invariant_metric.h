@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
 #include <CGAL/Symmetry_detection/Orbit_projection.h>
 #include <CGAL/Symmetry_detection/internal/orbit_distance.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -54,15 +55,17 @@ public:
   \param beta weight of the translation part (default 1)
   \param gamma weight of the log-scale part (default 10)
   \param epsilon regulariser of \f$ \bar\omega \f$ (default \f$ 10^{-6} \f$; the paper finds any value in \f$ [10^{-6}, 10^{-3}] \f$ works)
-  \throws std::invalid_argument if a weight is not positive and finite or `epsilon` is negative.
+  \pre the weights are positive and finite, `epsilon` is non-negative and finite.
+  \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+  precondition failure in a debug build (see \ref SD_invalid_input).
   */
   explicit Adjoint_invariant_metric(double alpha = 1, double beta = 1, double gamma = 10, double epsilon = 1e-6)
     : m_weights{alpha, beta, gamma}, m_epsilon(epsilon)
   {
-    if(!(alpha > 0 && beta > 0 && gamma > 0) || !std::isfinite(alpha + beta + gamma))
-      throw std::invalid_argument("Adjoint_invariant_metric: alpha, beta, gamma must be positive and finite");
-    if(!(epsilon >= 0) || !std::isfinite(epsilon))
-      throw std::invalid_argument("Adjoint_invariant_metric: epsilon must be non-negative and finite");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(alpha > 0 && beta > 0 && gamma > 0 && std::isfinite(alpha + beta + gamma),
+        "Adjoint_invariant_metric: alpha, beta, gamma must be positive and finite");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(epsilon >= 0 && std::isfinite(epsilon),
+        "Adjoint_invariant_metric: epsilon must be non-negative and finite");
   }
 
   /// weight of the rotation part

@@ -47,7 +47,7 @@ public:
   /// Orbits are not linear in this space.
   static constexpr bool is_orbit_linear = false;
 
-  /// returns the 7-vector of `a`. \throws std::invalid_argument as `Sim3_log_map::log()`.
+  /// returns the 7-vector of `a`. \pre as for `Sim3_log_map::log()`, and violated the same way.
   Log_vector log(const Matrix_4& a) const
   {
     double w;

@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
 #include <CGAL/Symmetry_detection/internal/lie_algebra.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
@@ -81,19 +82,21 @@ public:
   \param maximum_hypotheses per dimension and extraction
   \param optimise_frame whether the point-to-subspace distance is also minimised over
          the translation of the frame (eq. 13; see `distance()`)
-  \throws std::invalid_argument if `threshold` is not positive or `maximum_dimension` not in [1, 3]
+  \pre `threshold` is positive and finite, `maximum_dimension` in [1, 3], `maximum_hypotheses` > 0.
+  \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+  precondition failure in a debug build (see \ref SD_invalid_input).
   */
   Orbit_ransac(const Metric& metric, double threshold, int maximum_dimension = 3, unsigned int seed = 0,
                std::size_t maximum_hypotheses = 5000, bool optimise_frame = false)
     : m_metric(metric), m_threshold(threshold), m_maximum_dimension(maximum_dimension), m_seed(seed),
       m_maximum_hypotheses(maximum_hypotheses), m_optimise_frame(optimise_frame)
   {
-    if(!(threshold > 0) || !std::isfinite(threshold))
-      throw std::invalid_argument("Orbit_ransac: the threshold must be positive and finite");
-    if(maximum_dimension < 1 || maximum_dimension > 3)
-      throw std::invalid_argument("Orbit_ransac: the maximum dimension must be 1, 2 or 3");
-    if(maximum_hypotheses == 0)
-      throw std::invalid_argument("Orbit_ransac: maximum_hypotheses must be positive");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(threshold > 0 && std::isfinite(threshold),
+        "Orbit_ransac: the threshold must be positive and finite");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(maximum_dimension >= 1 && maximum_dimension <= 3,
+        "Orbit_ransac: the maximum dimension must be 1, 2 or 3");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(maximum_hypotheses > 0,
+        "Orbit_ransac: maximum_hypotheses must be positive");
   }
 
   /// the inlier threshold
@@ -102,14 +105,16 @@ public:
   /*!
   detects subspaces one after another in `points` (weights: `weights`, all 1
   when empty) and writes them to `out`, best first.
-  \throws std::invalid_argument if `weights` is not empty and not of the size of `points`.
+  \pre `weights` is empty or of the size of `points`.
+  \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+  precondition failure in a debug build (see \ref SD_invalid_input).
   */
   template <class OutputIterator>
   OutputIterator detect(const std::vector<Log_vector>& points, const std::vector<double>& weights,
                         OutputIterator out) const
   {
-    if(!weights.empty() && weights.size() != points.size())
-      throw std::invalid_argument("Orbit_ransac: one weight per point");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(weights.empty() || weights.size() == points.size(),
+        "Orbit_ransac: one weight per point");
     std::vector<bool> active(points.size(), true);
     for(std::size_t k = 0; k < points.size(); ++k)
       active[k] = points[k].allFinite() && points[k].squaredNorm() > 0;

@@ -55,10 +55,11 @@ public:
 
   /*!
   returns the 7-vector \f$ (\omega, u, s) \f$ of `a`.
-  \pre `a` is a similarity with a positive determinant.
-  \throws std::invalid_argument if `a` has non-finite entries, is singular,
-  reverses orientation, or its 3x3 block is not a positive scale times a rotation
-  (relative tolerance \f$ 10^{-6} \f$).
+  \pre `a` has finite entries, its last row is (0 0 0 1), and its 3x3 block is a
+  positive scale times a rotation (relative tolerance \f$ 10^{-6} \f$; a
+  reflection has no real logarithm).
+  \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+  precondition failure in a debug build (see \ref SD_invalid_input).
   */
   Log_vector log(const Matrix_4& a) const { return internal::sim3_log(a); }
 

@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
 #include <CGAL/Symmetry_detection/Orbit_projection.h>
 #include <CGAL/Symmetry_detection/internal/orbit_distance.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -40,12 +41,14 @@ public:
   /// whether `norm()` is invariant under `adjoint()` by a rigid motion
   static constexpr bool is_adjoint_invariant = false;
 
-  /// \throws std::invalid_argument if a weight is not positive and finite.
+  /// \pre the weights are positive and finite.
+  /// \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+  /// precondition failure in a debug build (see \ref SD_invalid_input).
   explicit Weighted_euclidean_metric(double alpha = 1, double beta = 1, double gamma = 10)
     : m_weights{alpha, beta, gamma}
   {
-    if(!(alpha > 0 && beta > 0 && gamma > 0) || !std::isfinite(alpha + beta + gamma))
-      throw std::invalid_argument("Weighted_euclidean_metric: alpha, beta, gamma must be positive and finite");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(alpha > 0 && beta > 0 && gamma > 0 && std::isfinite(alpha + beta + gamma),
+        "Weighted_euclidean_metric: alpha, beta, gamma must be positive and finite");
   }
 
   /// weight of the rotation part

@@ -20,8 +20,9 @@ then \f$ \omega' = R_F \omega \f$,
 \f$ u' = \lambda R_F u + t_F \times R_F \omega - s\, t_F \f$, \f$ s' = s \f$.
 For a rigid `f` (\f$ \lambda = 1 \f$) this is the paper's eq. 3.
 
-\pre `f` is a similarity with a positive determinant.
-\throws std::invalid_argument otherwise.
+\pre `f` is a similarity with a positive determinant (as for `Sim3_log_map::log()`).
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 inline Eigen::Matrix<double, 7, 7> adjoint_matrix(const Eigen::Matrix4d& f)
 {

@@ -9,6 +9,7 @@
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
@@ -560,7 +561,9 @@ Clusters are sorted by votes.
 \param metric the distance between votes
 \param kernel_size if not null, receives \f$ \sigma \f$
 
-\throws std::invalid_argument if a parameter is out of range.
+\pre `kernel_size_ratio` in (0, 1], `number_of_seeds` > 0.
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric = Adjoint_invariant_metric<>,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -573,8 +576,8 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
   const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), parameters::defaults::kernel_size_ratio);
   const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), parameters::defaults::number_of_seeds);
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  if(!(ratio > 0 && ratio <= 1) || n_seeds == 0)
-    throw std::invalid_argument("cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(ratio > 0 && ratio <= 1 && n_seeds > 0,
+      "cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
 
   const std::vector<Transformation>& votes = cloud.transformations;
   if(votes.empty())

@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_detection/Orbit_ransac.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/internal/orbit_lattice.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <algorithm>
 #include <iterator>
@@ -68,7 +69,10 @@ copies). A single rotation of order 2 is no orbit.
 \cgalParam{`random_seed`, seed of the RANSAC hypotheses (used only when they are too many to try all), `unsigned int`, 0}
 \cgalNamedParamsEnd
 
-\throws std::invalid_argument if `statistics` has no kernel size while there are symmetries.
+\pre if there are symmetries, `statistics` are those of their detection (a
+positive kernel size).
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class OutputIterator, class NamedParameters = CGAL::parameters::Default_named_parameters>
 OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detection_statistics& statistics,
@@ -80,8 +84,8 @@ OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detect
   internal::Orbit_fitter fitter(symmetries, statistics.normalization, statistics.tolerance);
   if(fitter.candidates().empty())
     return out;
-  if(!(statistics.kernel_size > 0))
-    throw std::invalid_argument("find_orbits: the statistics have no kernel size (use those of detect_symmetries())");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(statistics.kernel_size > 0,
+      "find_orbits: the statistics have no kernel size (use those of detect_symmetries())");
   const double sigma = statistics.kernel_size;
   const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma, parameters::defaults::clustering_epsilon);
   // one RANSAC per kind of symmetry: a translation is near every line of
@@ -136,7 +140,9 @@ oriented normals (a range, with `point_map` and `normal_map` in `np`):
 \param symmetries if not null, receives the symmetries that `Orbit::members` index
 \param statistics if not null, receives what `detect_symmetries()` measured
 
-\throws std::invalid_argument on invalid input (see `sample_surface()`).
+\pre the preconditions of `detect_symmetries()`.
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters>

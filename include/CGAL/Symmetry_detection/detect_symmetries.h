@@ -14,6 +14,7 @@
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
 #include <CGAL/Symmetry_detection/internal/surface_components.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/for_each.h>
 
@@ -307,6 +308,11 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef std::chrono::steady_clock Clock;
+  // (the other parameters are checked by the stages that read them, first)
+  const double minimum_area =
+      choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), parameters::defaults::minimum_area_ratio);
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(minimum_area >= 0 && minimum_area <= 1,
+                                           "detect_symmetries: minimum_area_ratio must be in [0, 1]");
   // the user's callback, over the whole run; each stage reports its own
   // progress into its part of [0, 1], from inside its loops
   Progress progress = Progress::of(np);
@@ -451,7 +457,10 @@ symmetries, conjugated.
 \cgalNamedParamsEnd
 \param statistics if not null, receives what was measured
 
-\throws std::invalid_argument on invalid input (see `sample_surface()`).
+\pre the preconditions of `sample_surface()` (for meshes), of `pair_samples()` and
+of `cluster_transformations()` on their parameters, and `minimum_area_ratio` in [0, 1].
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters
@@ -498,7 +507,10 @@ disks.
 \param np `point_map` and `normal_map` (required), and the named parameters of `detect_symmetries()` for a mesh
 \param statistics if not null, receives what was measured
 
-\throws std::invalid_argument on invalid input (see `sample_surface()` for point sets).
+\pre the preconditions of `sample_surface()` (for point sets), of `pair_samples()`
+and of `cluster_transformations()` on their parameters, and `minimum_area_ratio` in [0, 1].
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class OutputIterator, class NamedParameters
 #ifndef DOXYGEN_RUNNING

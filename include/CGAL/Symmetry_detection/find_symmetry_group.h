@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/internal/point_group.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/for_each.h>
 
@@ -595,10 +596,13 @@ unsigned int random_seed(const NamedParameters& np)
 template <class NamedParameters>
 double global_area_ratio(const Detection_statistics& statistics, const NamedParameters& np)
 {
-  if(!(statistics.tolerance > 0))
-    throw std::invalid_argument("find_symmetry_group: the statistics of detect_symmetries() are needed (no tolerance)");
-  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::global_area_ratio),
-                                            parameters::defaults::global_area_ratio);
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(statistics.tolerance > 0,
+      "find_symmetry_group: the statistics of detect_symmetries() are needed (no tolerance)");
+  const double ratio = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::global_area_ratio), parameters::defaults::global_area_ratio);
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(ratio > 0 && ratio <= 1,
+                                           "find_symmetry_group: global_area_ratio must be in (0, 1]");
+  return ratio;
 }
 
 template <class ConcurrencyTag, class Surface>
@@ -747,7 +751,10 @@ finite part may have no room for them.
 
 \returns the group; its elements index `symmetries`; `C1` with no element
 after a cancelled detection (empty `symmetries`, no tolerance).
-\throws std::invalid_argument if `statistics` has no tolerance while there are symmetries.
+\pre if there are symmetries, `statistics` are those of their detection (a
+positive tolerance); `global_area_ratio` in (0, 1].
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh,
           class NamedParameters = CGAL::parameters::Default_named_parameters

@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -178,7 +179,10 @@ on the placement, orientation or scale of the input except through the adjoint.
 \cgalNamedParamsEnd
 \param lie the map of the transformations to the voting domain (default: the SIM(3) logarithm)
 
-\throws std::invalid_argument if a tolerance is not positive or `samples` has no scale or support.
+\pre `curvature_tolerance` > 0, `alignment_tolerance` > 0, and `samples` has a
+positive scale and a support (as `sample_surface()` makes them).
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class LieAlgebraMap = Sim3_log_map<>,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -193,10 +197,10 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const bool reflections = choose_parameter(get_parameter(np, internal_np::reflections), true);
   const double curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), parameters::defaults::curvature_tolerance);
   const double alignment_tolerance = choose_parameter(get_parameter(np, internal_np::alignment_tolerance), parameters::defaults::alignment_tolerance);
-  if(!(curvature_tolerance > 0) || !(alignment_tolerance > 0))
-    throw std::invalid_argument("pair_samples: tolerances must be positive");
-  if(!(samples.scale > 0) || samples.support.empty())
-    throw std::invalid_argument("pair_samples: the sample set has no scale or support (use sample_surface())");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(curvature_tolerance > 0 && alignment_tolerance > 0,
+      "pair_samples: tolerances must be positive");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(samples.scale > 0 && !samples.support.empty(),
+      "pair_samples: the sample set has no scale or support (use sample_surface())");
 
   internal::Progress progress = internal::Progress::of(np);
   Transformation_cloud cloud;

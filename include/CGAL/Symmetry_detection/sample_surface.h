@@ -12,6 +12,7 @@
 #include <CGAL/Symmetry_detection/internal/component_density.h>
 #include <CGAL/Symmetry_detection/internal/feature_corners.h>
 #include <CGAL/Symmetry_detection/internal/jet_frames.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
@@ -91,14 +92,13 @@ void point_set_coordinates(const PointRange& points, const NamedParameters& np, 
     const auto& n = get(normal_map, x);
     positions.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
     normals.emplace_back(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
-    if(!positions.back().allFinite() || !normals.back().allFinite())
-      throw std::invalid_argument("sample_surface: a point or a normal has a non-finite coordinate");
-    if(!(normals.back().squaredNorm() > 0))
-      throw std::invalid_argument("sample_surface: a point has a zero normal (estimate and orient normals first)");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(positions.back().allFinite() && normals.back().allFinite(),
+        "sample_surface: a point or a normal has a non-finite coordinate");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(normals.back().squaredNorm() > 0,
+        "sample_surface: a point has a zero normal (estimate and orient normals first)");
     normals.back().normalize();
   }
-  if(positions.empty())
-    throw std::invalid_argument("sample_surface: the point set is empty");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(!positions.empty(), "sample_surface: the point set is empty");
 }
 // Appends the samples at corners of sharp edges (`Feature_corners`), at most
 // a quarter of the samples drawn, unless noise tilts the faces' normals by
@@ -212,8 +212,12 @@ the result does not depend on it.
 \cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the sample set returned is then empty, `std::function<bool(double)>`, none}
 \cgalNamedParamsEnd
 
-\throws std::invalid_argument if the mesh has no face, a face that is not a
-triangle, a non-finite coordinate or zero total area, or a parameter is out of range.
+\pre the mesh has a face, every face is a triangle, every coordinate is finite,
+the total area is positive; `number_of_samples` > 0, `number_of_neighbors` at least
+the jet's coefficients + 1, `umbilic_ratio` in (0, 1], `flatness_threshold` >= 0,
+`sharp_angle` in (0, 180).
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh,
           class NamedParameters = CGAL::parameters::Default_named_parameters
@@ -245,16 +249,15 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     Eigen::Vector3d p[3];
     int n = 0;
     for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
-      if(n == 3)
-        throw std::invalid_argument("sample_surface: the mesh has a face that is not a triangle "
-                                    "(triangulate it first, e.g. with PMP::triangulate_faces())");
+      CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n < 3,
+          "sample_surface: the mesh has a face that is not a triangle (triangulate it first, e.g. with "
+          "PMP::triangulate_faces())");
       const auto& q = get(vpm, v);
       p[n++] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
     }
-    if(n != 3)
-      throw std::invalid_argument("sample_surface: the mesh has a face with fewer than 3 vertices");
-    if(!(p[0].allFinite() && p[1].allFinite() && p[2].allFinite()))
-      throw std::invalid_argument("sample_surface: the mesh has a non-finite vertex coordinate");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n == 3, "sample_surface: the mesh has a face with fewer than 3 vertices");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(p[0].allFinite() && p[1].allFinite() && p[2].allFinite(),
+        "sample_surface: the mesh has a non-finite vertex coordinate");
     const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
     const double twice_area = cross.norm();
     triangles.push_back({p[0], p[1], p[2], twice_area > 0 ? Eigen::Vector3d(cross / twice_area)
@@ -262,8 +265,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     corners.push_back({p[0], p[1], p[2]});
     areas.push_back(0.5 * twice_area);
   }
-  if(triangles.empty())
-    throw std::invalid_argument("sample_surface: the mesh has no face");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(!triangles.empty(), "sample_surface: the mesh has no face");
 
   Sample_set result;
   const internal::Corner_positions positions(corners);
@@ -281,8 +283,8 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     cumulative[i] = weight;
     result.centroid += t.area * (t.a + t.b + t.c) / 3.;
   }
-  if(!(result.area > 0) || !std::isfinite(result.area))
-    throw std::invalid_argument("sample_surface: the surface has zero (or non-finite) area");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.area > 0 && std::isfinite(result.area),
+      "sample_surface: the surface has zero (or non-finite) area");
   result.centroid /= result.area;
   // E|x - m|^2 over a triangle = |g - m|^2 + sum |v_i - g|^2 / 12 (g its centroid).
   double second_moment = 0;
@@ -292,8 +294,7 @@ Sample_set sample_surface(const PolygonMesh& mesh,
                                ((t.a - g).squaredNorm() + (t.b - g).squaredNorm() + (t.c - g).squaredNorm()) / 12.);
   }
   result.scale = std::sqrt(second_moment / result.area);
-  if(!(result.scale > 0))
-    throw std::invalid_argument("sample_surface: the surface is degenerate (zero extent)");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.scale > 0, "sample_surface: the surface is degenerate (zero extent)");
 
   // ---- area-uniform sampling of each component, with our own seeded generator
   internal::Random_generator rng(p.seed);
@@ -374,8 +375,10 @@ that level is taken if it is larger, as is: the samples are points.
 \cgalParam{`normal_map`, the oriented normals, a readable property map of the range's value type, required}
 \cgalNamedParamsEnd
 
-\throws std::invalid_argument if there is no point, a non-finite coordinate or
-normal, a zero normal, all points coincide, or a parameter is out of range.
+\pre there is a point, every coordinate of the points and normals is finite, no
+normal is zero, the points do not all coincide; the parameters as for a mesh.
+\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
+precondition failure in a debug build (see \ref SD_invalid_input).
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters
@@ -431,15 +434,15 @@ Sample_set sample_surface(const PointRange& points,
     cumulative[i] = result.area;
     result.centroid += area[i] * result.support[i];
   }
-  if(!(result.area > 0) || !std::isfinite(result.area))
-    throw std::invalid_argument("sample_surface: the points span no area (all coincide, or too few)");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.area > 0 && std::isfinite(result.area),
+      "sample_surface: the points span no area (all coincide, or too few)");
   result.centroid /= result.area;
   double second_moment = 0;
   for(std::size_t i = 0; i < ids.size(); ++i)
     second_moment += area[i] * (result.support[i] - result.centroid).squaredNorm();
   result.scale = std::sqrt(second_moment / result.area);
-  if(!(result.scale > 0))
-    throw std::invalid_argument("sample_surface: the point set is degenerate (zero extent)");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.scale > 0,
+      "sample_surface: the point set is degenerate (zero extent)");
 
   // samples among the support points, in proportion to their area
   std::vector<Sample> drawn(p.n_samples);

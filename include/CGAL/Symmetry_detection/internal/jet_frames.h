@@ -11,6 +11,7 @@
 #include <CGAL/Symmetry_detection/Sample_set.h>
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
+#include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -54,16 +55,15 @@ struct Sampling_parameters
     umbilic_ratio = choose_parameter(get_parameter(np, internal_np::umbilic_ratio), parameters::defaults::umbilic_ratio);
     flatness = choose_parameter(get_parameter(np, internal_np::flatness_threshold), parameters::defaults::flatness_threshold);
     sharp_angle = choose_parameter(get_parameter(np, internal_np::sharp_angle), parameters::defaults::sharp_angle);
-    if(n_samples == 0)
-      throw std::invalid_argument("sample_surface: number_of_samples must be positive");
-    if(degree_monge < 1 || degree_fitting < degree_monge || degree_fitting > 4)
-      throw std::invalid_argument("sample_surface: need 1 <= degree_monge <= degree_fitting <= 4");
-    if(n_neighbors < min_points() + 1)
-      throw std::invalid_argument("sample_surface: number_of_neighbors is too small for the jet degree");
-    if(!(umbilic_ratio > 0 && umbilic_ratio <= 1) || !(flatness >= 0))
-      throw std::invalid_argument("sample_surface: umbilic_ratio must be in (0, 1], flatness_threshold >= 0");
-    if(!(sharp_angle > 0 && sharp_angle < 180))
-      throw std::invalid_argument("sample_surface: sharp_angle must be in (0, 180) degrees");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n_samples > 0, "sample_surface: number_of_samples must be positive");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(degree_monge >= 1 && degree_monge <= degree_fitting && degree_fitting <= 4,
+        "sample_surface: need 1 <= degree_monge <= degree_fitting <= 4");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n_neighbors >= min_points() + 1,
+        "sample_surface: number_of_neighbors is too small for the jet degree");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(umbilic_ratio > 0 && umbilic_ratio <= 1 && flatness >= 0,
+        "sample_surface: umbilic_ratio must be in (0, 1], flatness_threshold >= 0");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(sharp_angle > 0 && sharp_angle < 180,
+        "sample_surface: sharp_angle must be in (0, 180) degrees");
   }
   std::size_t min_points() const { return (degree_fitting + 1) * (degree_fitting + 2) / 2; }
   // support points for the jet fits: k nearest of them cover a disk whose

@@ -7,6 +7,9 @@
 #ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_LIE_ALGEBRA_H
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_LIE_ALGEBRA_H
 
+
+#include <CGAL/Symmetry_detection/internal/precondition.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -126,30 +129,28 @@ inline Matrix3 sim3_V(const Vector3& omega, double s)
   return a[0] * Matrix3::Identity() + a[1] * W + a[2] * W * W;
 }
 
-// Splits the 3x3 block of a similarity into w R. Throws std::invalid_argument
-// when the block is not a positive multiple of a rotation (within a tolerance
-// relative to its scale), when the last row is not (0 0 0 1), or on non-finite
-// entries: such matrices have no real SIM(3) logarithm.
+// Splits the 3x3 block of a similarity into w R. Its preconditions (the
+// block is a positive multiple of a rotation within a tolerance relative to
+// its scale, the last row is (0 0 0 1), the entries are finite: other
+// matrices have no real SIM(3) logarithm) are those of the public log().
 inline void split_similarity(const Matrix4& A, double& w, Matrix3& R, Vector3& t,
                              double tolerance = 1e-6)
 {
-  if(!A.allFinite())
-    throw std::invalid_argument("Sim3 log: matrix has non-finite entries");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(A.allFinite(), "Sim3 log: matrix has non-finite entries");
   const double last_row_error = std::abs(A(3, 0)) + std::abs(A(3, 1)) + std::abs(A(3, 2)) +
                                 std::abs(A(3, 3) - 1.);
-  if(last_row_error > tolerance)
-    throw std::invalid_argument("Sim3 log: last row must be (0 0 0 1)");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(last_row_error <= tolerance, "Sim3 log: last row must be (0 0 0 1)");
   const Matrix3 M = A.topLeftCorner<3, 3>();
   const double det = M.determinant();
-  if(!(det > 0))
-    throw std::invalid_argument(det < 0 ? "Sim3 log: orientation-reversing matrix (a reflection has no real logarithm)"
-                                        : "Sim3 log: singular matrix");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(
+      det > 0, det < 0 ? "Sim3 log: orientation-reversing matrix (a reflection has no real logarithm)"
+                       : "Sim3 log: singular matrix");
   w = std::cbrt(det);
   R = M / w;
   const double orthogonality_error = (R.transpose() * R - Matrix3::Identity()).cwiseAbs().maxCoeff();
-  if(orthogonality_error > tolerance)
-    throw std::invalid_argument("Sim3 log: 3x3 block is not a uniform scale times a rotation (error " +
-                                std::to_string(orthogonality_error) + ")");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(orthogonality_error <= tolerance,
+                                           "Sim3 log: 3x3 block is not a uniform scale times a rotation (error " +
+                                               std::to_string(orthogonality_error) + ")");
   t = A.topRightCorner<3, 1>() / w;
 }
 
