@@ -10,6 +10,14 @@ file(WRITE "${WORK}/nan.off" "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")
 # coordinates whose squared areas underflow or overflow in double precision
 file(WRITE "${WORK}/tiny.off" "OFF\n3 1 0\n0 0 0\n1e-150 0 0\n0 1e-150 0\n3 0 1 2\n")
 file(WRITE "${WORK}/huge.off" "OFF\n3 1 0\n0 0 0\n1e200 0 0\n0 1e200 0\n3 0 1 2\n")
+# points without normals from -1e308 to 1e308: the span overflows to infinity
+# and passed as NaN, and the normals' jet fits crashed (fuzz_corpus/found_xyz_span_overflow.xyz)
+set(points "1e308 0 0\n-1e308 0 0\n")
+foreach(i RANGE 1 30)
+  math(EXPR y "${i} % 7")
+  string(APPEND points "${i} ${y} 0.5\n")
+endforeach()
+file(WRITE "${WORK}/huge_span.xyz" "${points}")
 # counts that announce more than the file holds: CGAL's readers sized their
 # arrays from them (16 GB and minutes, or the machine's memory, before failing)
 file(WRITE "${WORK}/lying_face.off" "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n")
@@ -23,8 +31,8 @@ file(WRITE "${WORK}/bad_index.ply" "ply\nformat ascii 1.0\nelement vertex 3\npro
      "3 0 1 2147483647\n")
 # a PLY property before any element (CGAL's header parser followed it: a crash)
 file(WRITE "${WORK}/no_element.ply" "ply\nformat ascii 1.0\nproperty float x\nend_header\n0\n")
-foreach(case missing.off empty.off garbage.off no_faces.off nan.off tiny.off huge.off lying_face.off lying_header.off
-             lying_face.ply bad_index.ply no_element.ply)
+foreach(case missing.off empty.off garbage.off no_faces.off nan.off tiny.off huge.off huge_span.xyz lying_face.off
+             lying_header.off lying_face.ply bad_index.ply no_element.ply)
   execute_process(COMMAND "${PROGRAM}" "${WORK}/${case}" --json "${WORK}/${case}.json" --quiet
                   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   string(STRIP "${err}" err)

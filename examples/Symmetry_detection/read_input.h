@@ -92,7 +92,8 @@ inline void check_extent(const std::string& path, const Mesh& mesh, const Point_
     box += p.first.bbox();
   const Eigen::Vector3d extent(box.x_span(), box.y_span(), box.z_span());
   const double largest = extent.maxCoeff(); // scaled, so that 1e200 does not overflow
-  const double diagonal = largest > 0 ? largest * (extent / largest).norm() : 0.;
+  // (a span from -1e308 to 1e308 is infinite, and its diagonal NaN: it passed)
+  const double diagonal = !std::isfinite(largest) ? largest : largest > 0 ? largest * (extent / largest).norm() : 0.;
   if(diagonal > 0 && !(diagonal >= 1e-50 && diagonal <= 1e50)) {
     char text[32];
     std::snprintf(text, sizeof text, "%.3g", diagonal);

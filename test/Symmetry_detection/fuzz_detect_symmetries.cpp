@@ -65,11 +65,21 @@ struct Bytes
   }
 };
 
+// The unit of the decoded coordinates from an exponent byte b: 2^(b - 128)
+// for b in [64, 192) (units 2^-64 to 2^63), and in steps of 2^16 beyond, to
+// the limits of double and past them (2^-1088: zero or subnormal
+// coordinates; 2^1072: infinite ones), which only the library then sees.
+double unit_of(int b)
+{
+  const int exponent = b < 64 ? -64 + 16 * (b - 64) : b >= 192 ? 64 + 16 * (b - 191) : b - 128;
+  return std::ldexp(1., exponent);
+}
+
 // 6: [exponent] [n] n x (x, y, z: 16 bits) then triangles of 3 indices mod n;
 // 7: [exponent] [n] n x (x, y, z: 16 bits, normal: 3 x 8 bits)
 void decode(Bytes bytes, bool point_set, Mesh& mesh, Point_set& points)
 {
-  const double unit = std::ldexp(1., static_cast<int>(bytes.byte()) - 128);
+  const double unit = unit_of(bytes.byte());
   const std::size_t n = bytes.byte() + 1;
   std::vector<Mesh::Vertex_index> vertices;
   for(std::size_t k = 0; k < n && bytes.left(6); ++k) {
