@@ -28,3 +28,6 @@ sd_benchmark(benchmark_scales)
 
 # how soon a cancelled detection returns
 sd_benchmark(benchmark_cancellation)
+
+# the hardest inputs: continua of symmetries, near-symmetries, nothing to find
+sd_benchmark(benchmark_worst_cases)
