@@ -10,7 +10,7 @@
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 
 #include "scenes.h" // the tests' procedural meshes
-#include "wavy_height_field.h"
+#include "wavy_height_field.h" // and height_field()
 
 #include <CGAL/property_map.h>
 
@@ -38,18 +38,7 @@ namespace {
 // an n x n grid of the unit square, flat: 2 n^2 triangles
 Mesh flat_sheet(int n)
 {
-  Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i)
-      v.push_back(m.add_vertex(K::Point_3(double(i) / n, double(j) / n, 0.)));
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.add_face(v[a], v[b], v[d]);
-      m.add_face(v[a], v[d], v[c]);
-    }
-  return m;
+  return height_field(n, [](double, double) { return 0.; });
 }
 
 // an open cylinder of radius 1 and height 2, nu around by nv along: 2 nu nv triangles
