@@ -1140,11 +1140,13 @@ TEST(DetectSymmetries, SurfacesOfRevolutionHaveContinuousGroups)
       const Eigen::Vector3d axis = (F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()).normalized();
       for(const SD::Symmetry_group::Element& e : group.elements) {
         const SD::Symmetry& s = found[e.symmetry];
-        if(s.has_plane) // vertical, or (the torus) horizontal
+        if(s.has_plane) { // vertical, or (the torus) horizontal
           EXPECT_TRUE(std::abs(s.plane_normal.dot(axis)) < 0.01 || std::abs(s.plane_normal.dot(axis)) > 0.9999)
               << c.second << ", trial " << trial;
-        if(s.has_axis && s.kind == SD::Symmetry_kind::rotation && s.angle < M_PI - 0.01)
+        }
+        if(s.has_axis && s.kind == SD::Symmetry_kind::rotation && s.angle < M_PI - 0.01) {
           EXPECT_GT(std::abs(s.axis_direction.dot(axis)), 0.9999) << c.second << ", trial " << trial;
+        }
       }
     }
 }
