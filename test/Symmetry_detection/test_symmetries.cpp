@@ -1220,6 +1220,29 @@ TEST(PointGroup, SchoenfliesNamesOfTextbookGroups)
   }
 }
 
+TEST(PointGroup, ContinuousGroupsAreNamedFromAnyTwoOfTheirElementsAcross)
+{
+  // about the axis z, from finite parts found (in a random frame): a mirror
+  // containing the axis (v), one across it or the inversion (h), a 2-fold
+  // axis across it; any two of v, h and the 2-fold axis make Dinfh (CGAL's
+  // pipe.off gave a mirror and a 2-fold axis, and was named Cinfv)
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity(), turn = rotation_about(z, 2 * M_PI / 7);
+  const Eigen::Matrix3d v = mirror(x + 0.3 * y), h = mirror(z), across = rotation_about(y - 0.2 * x, M_PI);
+  const std::vector<std::pair<std::string, std::vector<Eigen::Matrix3d> > > cases{
+      {"Cinf", {turn}},           {"Cinfv", {turn, v}},         {"Cinfh", {turn, h}},
+      {"Cinfh", {turn, -I}},      {"Dinf", {turn, across}},     {"Dinfh", {turn, v, across}},
+      {"Dinfh", {turn, v, h}},    {"Dinfh", {turn, across, h}}, {"Dinfh", {turn, across, -I}}};
+  sd_test::Random rnd(72);
+  for(const auto& c : cases) {
+    const Eigen::Matrix3d W = rnd.rotation();
+    std::vector<Eigen::Matrix3d> elements{I};
+    for(const Eigen::Matrix3d& g : c.second)
+      elements.push_back(W * g * W.transpose());
+    EXPECT_EQ(SD::internal::continuous_group_name(elements, W * z), c.first) << c.second.size() << " elements";
+  }
+}
+
 TEST(PointGroup, AveragingMakesAnApproximateGroupExact)
 {
   // Oh from generators off by half a degree: the closure holds within its

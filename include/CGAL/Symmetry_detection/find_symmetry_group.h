@@ -343,11 +343,13 @@ std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& con
 }
 
 // `elements` of a group that turns continuously about `axis` (through c),
-// with a mirror through the axis and a 2-fold axis across it if they map
-// the surface. With every turn about the axis, one such mirror (2-fold
-// axis) maps it if any does, whatever its direction; but the finite part
-// of the group is capped, and may have no room for it beside the turns
-// found (a torus: 128 elements of C64h, named Cinfh instead of Dinfh).
+// with a mirror through the axis, a 2-fold axis across it and the mirror
+// across it if they map the surface. With every turn about the axis, one
+// such mirror (2-fold axis) maps it if any does, whatever its direction;
+// but the finite part of the group is capped, and may have no room for it
+// beside the turns found (a torus: 128 elements of C64h, named Cinfh
+// instead of Dinfh), or hold another choice of generators (CGAL's
+// pipe.off: 126 elements of C63v, named Cinfv instead of Dinfh).
 template <class Surface>
 std::vector<Eigen::Matrix3d> with_elements_across(const Group_context<Surface>& context,
                                                   std::vector<Eigen::Matrix3d> elements, const Eigen::Vector3d& c,
@@ -356,7 +358,8 @@ std::vector<Eigen::Matrix3d> with_elements_across(const Group_context<Surface>& 
   const Eigen::Vector3d across = axis.unitOrthogonal();
   const Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity() - 2 * across * across.transpose();
   const Eigen::Matrix3d half_turn = Eigen::AngleAxisd(M_PI, across).toRotationMatrix();
-  for(const Eigen::Matrix3d& Q : {mirror, half_turn})
+  const Eigen::Matrix3d mirror_across = Eigen::Matrix3d::Identity() - 2 * axis * axis.transpose();
+  for(const Eigen::Matrix3d& Q : {mirror, half_turn, mirror_across})
     if(context.holds(about_point(Q, c)))
       elements.push_back(Q);
   return elements;
@@ -729,11 +732,12 @@ The name is the Schoenflies symbol of the group (`C1`, `Cs`, `Ci`, `Cn`,
 fraction of its step also maps the surface (a surface of revolution), the
 group is continuous: `Cinf`, `Cinfv` (with a mirror plane containing the
 axis), `Cinfh` (with one across it, or the inversion), `Dinf` (with a
-2-fold axis across it) or `Dinfh`, and its elements are the finite part
-found. A mirror plane containing the axis and a 2-fold axis across it are
-then also tested directly, through any direction across the axis (with
-every turn about the axis, one maps the surface if any does), since the
-finite part may have no room for them.
+2-fold axis across it) or `Dinfh` (with two of these three: the third
+follows), and its elements are the finite part
+found. A mirror plane containing the axis, a 2-fold axis across it and
+the mirror plane across it are then also tested directly, through any
+direction across the axis (with every turn about the axis, one maps the
+surface if any does), since the finite part may have no room for them.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.

@@ -166,7 +166,9 @@ inline Rotation_group_type rotation_group_type(const std::vector<Eigen::Matrix3d
 // The Schoenflies name of a group whose principal axis `axis` holds for
 // every angle (a surface of revolution), from the elements found: mirror
 // planes containing the axis (v), a mirror plane across it or the inversion
-// (h), 2-fold axes across it.
+// (h), 2-fold axes across it. A mirror containing the axis and a 2-fold
+// axis across it make the inversion with a turn, hence the mirror across:
+// the group is Dinfh whichever two of the three are found.
 inline std::string continuous_group_name(const std::vector<Eigen::Matrix3d>& elements, const Eigen::Vector3d& axis)
 {
   bool v = false, h = false, across = false;
@@ -184,7 +186,7 @@ inline std::string continuous_group_name(const std::vector<Eigen::Matrix3d>& ele
     } else
       across = across || orthogonal;
   }
-  if(h && (v || across))
+  if((h && (v || across)) || (v && across))
     return "Dinfh";
   return h ? "Cinfh" : v ? "Cinfv" : across ? "Dinf" : "Cinf";
 }
