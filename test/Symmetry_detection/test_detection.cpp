@@ -789,9 +789,10 @@ TEST(SurfaceIndex, DenoisedSurfaceMapsOntoItselfWithinAFractionOfTheNoise)
 TEST(SurfaceIndex, QueriesAgreeWithBruteForceOnFacesOfManySizes)
 {
   // pinion.off: faces from 1/20 to 20 times the median area. Against brute
-  // force over all faces: near_face() names a face of nearest centroid,
-  // closest() is at the distance to the nearest triangle, and beyond(p, b)
-  // holds only where near_face(p) exceeds b, yet for most far points.
+  // force over all faces: near_face() is the distance to the face it names,
+  // never below the distance to the nearest triangle, closest() is at that
+  // distance, and beyond(p, b) holds only where near_face(p) exceeds b, yet
+  // for most far points.
   Mesh m;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(data_file("meshes/pinion.off"), m));
   CGAL::Polygon_mesh_processing::triangulate_faces(m);
@@ -813,13 +814,14 @@ TEST(SurfaceIndex, QueriesAgreeWithBruteForceOnFacesOfManySizes)
     const Eigen::Vector3d q = k % 3 == 0   ? Eigen::Vector3d(surface.centroid(f) + 0.003 * diagonal * rnd.unit_vector())
                               : k % 3 == 1 ? Eigen::Vector3d(center + 0.6 * diagonal * rnd.in_ball(1.))
                                            : Eigen::Vector3d(center + 2. * diagonal * rnd.unit_vector());
-    double nearest_centroid = std::numeric_limits<double>::infinity(), nearest_triangle = nearest_centroid;
+    double nearest_triangle = std::numeric_limits<double>::infinity();
     for(std::size_t g = 0; g < surface.number_of_faces(); ++g) {
-      nearest_centroid = std::min(nearest_centroid, (q - surface.centroid(g)).squaredNorm());
       nearest_triangle = std::min(nearest_triangle, CGAL::squared_distance(K::Point_3(q.x(), q.y(), q.z()), triangles[g]));
     }
     const auto hit = surface.near_face(q);
-    ASSERT_NEAR((q - surface.centroid(hit.second)).squaredNorm(), nearest_centroid, 1e-12 * diagonal * diagonal);
+    ASSERT_NEAR(hit.first, std::sqrt(CGAL::squared_distance(K::Point_3(q.x(), q.y(), q.z()), triangles[hit.second])),
+                1e-9 * diagonal);
+    ASSERT_GE(hit.first, std::sqrt(nearest_triangle) - 1e-9 * diagonal);
     ASSERT_NEAR((surface.closest(q).first - q).norm(), std::sqrt(nearest_triangle), 1e-9 * diagonal);
     for(double bound : {0.001 * diagonal, 0.01 * diagonal, 0.05 * diagonal}) {
       if(surface.beyond(q, bound)) {
@@ -856,11 +858,119 @@ TEST(SurfaceIndex, NearFaceSeesTheSurfaceAcrossLongTriangles)
     const Eigen::Vector3d on(rnd.uniform(0., 1.), rnd.uniform(0., 1.), 0.);
     const auto hit = surface.near_face(on, bound);
     ASSERT_LE(hit.first, bound) << "point " << on.transpose();
+    ASSERT_FALSE(surface.beyond(on, bound)) << "point " << on.transpose(); // 11% with sqrt(area) as margin()
     const Eigen::Vector3d above = on + Eigen::Vector3d(0, 0, 2. * bound);
     ASSERT_GT(surface.near_face(above, bound).first, bound) << "point " << above.transpose();
   }
   // a point beyond the square's corner is as far as that corner
   EXPECT_NEAR(surface.near_face(Eigen::Vector3d(-0.3, -0.4, 0.), 0.6).first, 0.5, 1e-12);
+}
+
+TEST(SurfaceIndex, NearFaceIsNotThePlaneOfAFaceBeyondItsEdges)
+{
+  // a floor (the unit square, two triangles) and a wall 3 high folded up on
+  // its edge y = 0: beyond the fold, in the floor's plane, the surface is the
+  // fold's distance away, while the floor's large triangle is still the one
+  // of nearest centroid, within its area's square root of it
+  typedef sd_test::K::Point_3 P;
+  Mesh fold;
+  const auto a = fold.add_vertex(P(0, 0, 0)), b = fold.add_vertex(P(1, 0, 0)), c = fold.add_vertex(P(1, 1, 0)),
+             d = fold.add_vertex(P(0, 1, 0)), e = fold.add_vertex(P(0, 0, 3)), f = fold.add_vertex(P(1, 0, 3));
+  fold.add_face(a, b, c);
+  fold.add_face(a, c, d);
+  fold.add_face(b, a, e);
+  fold.add_face(b, e, f);
+  const SD::internal::Surface_index surface(fold, get(CGAL::vertex_point, fold));
+  EXPECT_NEAR(surface.near_face(Eigen::Vector3d(0.5, -0.3, 0.), 0.05).first, 0.3, 1e-12);
+  // on a grid in and above the floor's plane: never nearer than the surface
+  // is (the triangles, brute force), and within the bound, not beyond it,
+  // where the surface is
+  const double bound = 0.05;
+  for(double z : {0., 0.5 * bound})
+    for(int i = 0; i <= 22; ++i)
+      for(int j = 0; j <= 24; ++j) {
+        const Eigen::Vector3d p(-0.6 + 0.1 * i, -0.8 + 0.1 * j, z);
+        double exact = std::numeric_limits<double>::infinity();
+        for(auto face : faces(fold)) {
+          std::vector<P> t;
+          for(auto v : vertices_around_face(halfedge(face, fold), fold))
+            t.push_back(fold.point(v));
+          exact = (std::min)(exact, std::sqrt(CGAL::squared_distance(P(p.x(), p.y(), p.z()), sd_test::K::Triangle_3(t[0], t[1], t[2]))));
+        }
+        const double near = surface.near_face(p, bound).first;
+        ASSERT_GE(near, exact - 1e-12) << "point " << p.transpose();
+        if(exact <= bound) {
+          ASSERT_LE(near, bound) << "point " << p.transpose();
+          ASSERT_FALSE(surface.beyond(p, bound)) << "point " << p.transpose();
+        }
+      }
+}
+
+TEST(SurfaceIndex, NearFaceIsWithinTheBoundOnTheSurfaceOfACoarseCadPart)
+{
+  // CGAL's P.off, an extruded letter of 52 triangles up to 3 units across
+  // (1 thick): a point on a cap near a wall lies over a wall triangle whose
+  // centroid is the nearest, a sixth of a unit away in its plane. At points
+  // of every triangle, and just off them along the normal, near_face() is
+  // the distance to the face it names, and within the bound (when it was
+  // that wall's distance instead, the exact mirror across the letter's
+  // mid-plane mapped 45% of its area, its large faces tested at their inner
+  // points)
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(data_file("meshes/P.off"), m));
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  const SD::internal::Surface_index surface(m, get(CGAL::vertex_point, m));
+  typedef sd_test::K K;
+  std::vector<K::Triangle_3> triangles;
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    triangles.emplace_back(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+  }
+  const double bound = 0.01;
+  sd_test::Random rnd(43);
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    for(int k = 0; k < 40; ++k) {
+      double a = rnd.uniform(0., 1.), b = rnd.uniform(0., 1.);
+      if(a + b > 1) {
+        a = 1 - a;
+        b = 1 - b;
+      }
+      const K::Triangle_3& t = triangles[f];
+      const K::Point_3 on = t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]);
+      const Eigen::Vector3d p = Eigen::Vector3d(on.x(), on.y(), on.z()) + rnd.uniform(-0.5, 0.5) * bound * surface.normal(f);
+      const auto hit = surface.near_face(p, bound);
+      ASSERT_LE(hit.first, bound) << "face " << f << ", point " << p.transpose();
+      ASSERT_NEAR(hit.first, std::sqrt(CGAL::squared_distance(K::Point_3(p.x(), p.y(), p.z()), triangles[hit.second])), 1e-12)
+          << "face " << f << ", point " << p.transpose();
+      ASSERT_FALSE(surface.beyond(p, bound)) << "face " << f << ", point " << p.transpose();
+    }
+}
+
+TEST(SurfaceIndex, LargeFacesMapOntoTheSurfaceOnlyWhereTheirInnerPointsDo)
+{
+  // the unit square (two triangles) moved by 0.5 along x: the centroid of
+  // the triangle (0,0) (1,1) (0,1) lands on the square, the point halfway
+  // to its corner (1,1) 0.17 beyond its edge. At a tolerance of 0.05 the
+  // triangle is more than 16 tolerances squared, and that point beyond 2
+  // tolerances: it does not map; at 0.2 the triangle is not that large,
+  // and its centroid stands for it
+  typedef sd_test::K::Point_3 P;
+  Mesh square;
+  const auto a = square.add_vertex(P(0, 0, 0)), b = square.add_vertex(P(1, 0, 0)), c = square.add_vertex(P(1, 1, 0)),
+             d = square.add_vertex(P(0, 1, 0));
+  square.add_face(a, b, c);
+  square.add_face(a, c, d);
+  const SD::internal::Surface_index surface(square, get(CGAL::vertex_point, square));
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T(0, 3) = 0.5;
+  const Eigen::Matrix3d normal_map = Eigen::Matrix3d::Identity();
+  std::size_t upper = 0; // the face of centroid (1/3, 2/3)
+  if(surface.centroid(1).y() > surface.centroid(0).y())
+    upper = 1;
+  EXPECT_FALSE(SD::internal::maps_onto(surface, T, normal_map, upper, 0.05));
+  EXPECT_TRUE(SD::internal::maps_onto(surface, T, normal_map, upper, 0.2));
+  EXPECT_TRUE(SD::internal::maps_onto(surface, Eigen::Matrix4d::Identity(), normal_map, upper, 0.05));
+  EXPECT_FALSE(SD::internal::maps_onto(surface, T, normal_map, 1 - upper, 0.05)); // its centroid maps beyond
 }
 
 TEST(SurfaceComponents, PartsThatNoSeedReachesJoinWhenTheyMapAsAWhole)

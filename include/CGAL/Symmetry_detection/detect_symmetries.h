@@ -402,7 +402,9 @@ rejected before any refinement. For each
 extracted mode, the symmetric region is grown
 over the faces from those of the mode's votes (faces whose centroid the
 transformation maps within the tolerance onto the surface, with
-agreeing normals; the tolerance is 1% of the input's scale and 3 times its
+agreeing normals, and a face of more than 16 tolerances squared also its
+points halfway from the centroid to its corners, within twice the
+tolerance, unless the surface is denoised; the tolerance is 1% of the input's scale and 3 times its
 noise level, `Sample_set::Noise::level`, added in quadrature, and the normals
 of a noisy mesh are averaged over the connected faces within 10 noise levels;
 a mesh of more than 65,536 faces is grown over cells of connected faces, one

@@ -17,6 +17,7 @@
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/squared_distance_3.h>
 #include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Surface_mesh.h>
@@ -152,11 +153,11 @@ public:
           const double size = 2. * std::sqrt(typical_area());
           if(size > 0)
             m_centroid_grid = Point_grid(m_centroids, size, 64);
-          if(m_max_area > 0)
-            m_occupancy = Point_grid(m_centroids, 2. * std::sqrt(m_max_area));
           for(std::size_t f = 0; f < m_centroids.size(); ++f)
             for(const Eigen::Vector3d& q : corners(f))
               m_reach = (std::max)(m_reach, (q - m_centroids[f]).norm());
+          if(margin() > 0)
+            m_occupancy = Point_grid(m_centroids, 2. * margin());
         });
   }
 
@@ -175,6 +176,15 @@ public:
       else
         out.push_back(g + half);
     }
+  }
+  // Whether face f may map in part only at `tolerance` where its centroid
+  // maps: it is more than (4 tolerances)^2 of area (a coarse CAD mesh). Not
+  // on a denoised surface: its smoothed plane holds near the centroid only
+  // (CGAL's boeing.off, noisy by the faceting of its wings, kept 41% of its
+  // mirror with the plane's inner points tested, 98% without).
+  bool may_map_in_part(std::size_t f, double tolerance) const
+  {
+    return m_denoise_radius == 0 && m_areas[f] > 16. * tolerance * tolerance;
   }
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
   double area(std::size_t f) const { return m_areas[f]; }
@@ -219,38 +229,48 @@ public:
   }
 
   // Whether near_face(p) is surely beyond `bound`: no centroid is within
-  // sqrt(bound^2 + A) of p (A the largest area; see near_face()). Most
-  // points that a transformation maps off the surface are far from it,
-  // and the occupancy of coarse cells tells it without a tree query.
+  // bound + margin() of p (see near_face()). Most points that a
+  // transformation maps off the surface are far from it, and the occupancy
+  // of coarse cells tells it without a tree query.
   bool beyond(const Eigen::Vector3d& p, double bound) const
   {
-    return m_max_area > 0 && CGAL::square(m_occupancy.cell_size()) >= CGAL::square(bound) + m_max_area &&
-           m_occupancy.empty_within_cell_size(p);
+    return margin() > 0 && m_occupancy.cell_size() >= bound + margin() && m_occupancy.empty_within_cell_size(p);
   }
 
-  // the face whose centroid is nearest to p, and the distance from p to its
-  // plane: the distance to the surface up to O(h^2 k) for faces of size h, at
-  // a fraction of the cost of an exact closest-point query. A face of area A
-  // whose centroid is d away gives at least sqrt(max(0, d^2 - A)). Beyond
-  // that face (an edge, or the long triangles of a coarse CAD mesh, where the
-  // nearest centroid may be another triangle's), the centroid's distance,
-  // which bounds the surface's from above, unless it exceeds `bound` while
-  // the surface may be within it (the centroid's distance less the faces'
-  // reach bounds it from below): then the distance to the surface
-  // (closest()). The centroid's alone failed 7% of the probes of CGAL's
-  // boeing.off under its exact mirror, at 1% of its scale.
+  // The distance from p to a face near the one whose centroid is nearest
+  // to p, and that face, at a fraction of the cost of an exact
+  // closest-point query: never below the distance to the surface, and
+  // within `bound` wherever the surface is. The plane of the face of
+  // nearest centroid alone answered 0 beyond the edge of a large triangle,
+  // where a CAD part turns or ends (CGAL's u.off claimed 47% of its area
+  // under a rotoreflection that maps 35%). Being over a face is no answer
+  // either when that face is beyond the bound: a point on a cap of CGAL's
+  // P.off lies over a wall a sixth of its thickness away, whose centroid is
+  // the nearest. So: the distance to that face if p lies over it within
+  // the bound; else the nearest of it and its neighbours, if within the
+  // bound or if the surface cannot be (the centroid's distance less the
+  // faces' reach bounds it from below); else the distance to the surface
+  // (closest()). A denoised surface is its smoothed planes
+  // (near_smoothed_plane()).
   std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
                                            double bound = std::numeric_limits<double>::infinity()) const
   {
     double d2;
     const std::size_t f = nearest_centroid(p, d2);
-    const double along = (p - m_centroids[f]).dot(m_normals[f]);
-    const double across2 = (std::max)(0., d2 - along * along);
-    if(across2 <= m_areas[f])
-      return {std::abs(along), f};
-    const double d = std::sqrt(d2);
-    if(d <= bound || d - m_reach > bound)
-      return {d, f};
+    if(m_denoise_radius > 0)
+      return near_smoothed_plane(p, f, d2, bound);
+    double over;
+    if(over_face(p, f, over) && over <= bound)
+      return {over, f};
+    std::pair<double, std::size_t> near(squared_distance_to_face(p, f), f);
+    for_each_neighbor(f, [&](std::size_t g) {
+      const double e2 = squared_distance_to_face(p, g);
+      if(e2 < near.first)
+        near = {e2, g};
+    });
+    near.first = std::sqrt(near.first);
+    if(near.first <= bound || std::sqrt(d2) - m_reach > bound)
+      return near;
     const auto hit = closest(p);
     return {(hit.first - p).norm(), hit.second};
   }
@@ -290,6 +310,48 @@ private:
     }
   }
 
+  // whether p lies over face f (its projection on the face's plane is in
+  // the triangle), and then its distance to that plane
+  bool over_face(const Eigen::Vector3d& p, std::size_t f, double& distance) const
+  {
+    const std::array<Eigen::Vector3d, 3> c = corners(f);
+    const Eigen::Vector3d n = (c[1] - c[0]).cross(c[2] - c[0]);
+    for(int i = 0; i < 3; ++i)
+      if(n.dot((c[(i + 1) % 3] - c[i]).cross(p - c[i])) < 0)
+        return false;
+    const double norm = n.norm();
+    if(!(norm > 0))
+      return false;
+    distance = std::abs(n.dot(p - c[0])) / norm;
+    return true;
+  }
+
+  double squared_distance_to_face(const Eigen::Vector3d& p, std::size_t f) const
+  {
+    const std::array<Eigen::Vector3d, 3> c = corners(f);
+    const auto point = [](const Eigen::Vector3d& q) { return Kernel::Point_3(q.x(), q.y(), q.z()); };
+    return CGAL::squared_distance(point(p), Kernel::Triangle_3(point(c[0]), point(c[1]), point(c[2])));
+  }
+
+  // near_face() on a denoised surface: the distance from p to the smoothed
+  // plane of face f (its smoothed centroid d2 away) where p lies within that
+  // face's area of the centroid; a face of area A whose centroid is d away
+  // gives at least sqrt(max(0, d^2 - A)). Beyond it, the centroid's distance
+  // or, as for the faces, the surface's (closest()).
+  std::pair<double, std::size_t> near_smoothed_plane(const Eigen::Vector3d& p, std::size_t f, double d2,
+                                                     double bound) const
+  {
+    const double along = (p - m_centroids[f]).dot(m_normals[f]);
+    const double across2 = (std::max)(0., d2 - along * along);
+    if(across2 <= m_areas[f])
+      return {std::abs(along), f};
+    const double d = std::sqrt(d2);
+    if(d <= bound || d - m_reach > bound)
+      return {d, f};
+    const auto hit = closest(p);
+    return {(hit.first - p).norm(), hit.second};
+  }
+
   // the corners of face f
   std::array<Eigen::Vector3d, 3> corners(std::size_t f) const
   {
@@ -301,6 +363,12 @@ private:
     }
     return p;
   }
+
+  // how far from every centroid a point that near_face() puts within a
+  // bound b may be, less b: the faces' reach (a point of the surface is that
+  // close to its face's centroid), or the square root of the largest area
+  // (a denoised surface's smoothed planes, sqrt(b^2 + A) <= b + sqrt(A))
+  double margin() const { return (std::max)(m_reach, std::sqrt(m_max_area)); }
 
   // each face's centroid, unit normal and area
   void add_faces()
@@ -360,7 +428,7 @@ private:
   Mesh m_mesh;
   Tree m_tree;
   Centroid_search::Tree m_centroid_tree;
-  Point_grid m_centroid_grid, m_occupancy; // cells of a few median, and of twice the largest, faces
+  Point_grid m_centroid_grid, m_occupancy; // cells of a few median faces, and of twice margin()
   Surface_boundary m_boundary;
   std::vector<Eigen::Vector3d> m_centroids, m_normals;
   std::vector<double> m_areas;
@@ -442,6 +510,7 @@ public:
   const Eigen::Vector3d& centroid(std::size_t f) const { return m_points[f]; }
   // a point has no inside
   void add_inner_points(std::size_t, std::vector<Eigen::Vector3d>&) const {}
+  bool may_map_in_part(std::size_t, double) const { return false; }
   const Eigen::Vector3d& normal(std::size_t f) const { return m_normals[f]; }
   double area(std::size_t f) const { return m_areas[f]; }
   double total_area() const { return m_total_area; }
@@ -505,16 +574,37 @@ private:
 
 // Whether T maps the centroid of element f within `tolerance` of the surface
 // (`near_face()`), with its normal (mapped by `normal_map`, the inverse
-// transpose of T's linear part) agreeing with the surface's there.
+// transpose of T's linear part) agreeing with the surface's there; and the
+// points inside a face that may map in part only (`may_map_in_part()`)
+// within twice the tolerance. The centroid stands for a face a few
+// tolerances across; a larger one (coarse CAD meshes) may map in part
+// only: 6 symmetries of CGAL's hole.off claimed all of it while 88% maps
+// (7 points of each face against an AABB tree), and those of P.off, an
+// extruded letter, took in whole faces of which only the centroid maps,
+// and lost their exact partial symmetries to refinement on them. The
+// points halfway to the corners are allowed twice the tolerance: an
+// approximate symmetry's error grows across a large face (the second
+// mirror of CGAL's double-torus-example.off, within 4.6e-3 of the
+// diagonal at 2.65e-3 of tolerance, lost at the tolerance).
 template <class Surface>
 bool maps_onto(const Surface& surface, const Eigen::Matrix4d& T, const Eigen::Matrix3d& normal_map, std::size_t f,
                double tolerance)
 {
-  const Eigen::Vector3d c = surface.centroid(f), q = (T * c.homogeneous()).head<3>();
-  if(surface.beyond(q, tolerance))
+  const Eigen::Vector3d normal = (normal_map * surface.normal(f)).normalized();
+  auto maps = [&](const Eigen::Vector3d& p, double within) {
+    const Eigen::Vector3d q = (T * p.homogeneous()).head<3>();
+    if(surface.beyond(q, within))
+      return false;
+    const auto hit = surface.near_face(q, within);
+    return hit.first <= within && normal.dot(surface.normal(hit.second)) > 0.5;
+  };
+  if(!maps(surface.centroid(f), tolerance))
     return false;
-  const auto hit = surface.near_face(q, tolerance);
-  return hit.first <= tolerance && (normal_map * surface.normal(f)).normalized().dot(surface.normal(hit.second)) > 0.5;
+  if(!surface.may_map_in_part(f, tolerance))
+    return true;
+  std::vector<Eigen::Vector3d> inner;
+  surface.add_inner_points(f, inner);
+  return std::all_of(inner.begin(), inner.end(), [&](const Eigen::Vector3d& p) { return maps(p, 2. * tolerance); });
 }
 
 // total area of the elements

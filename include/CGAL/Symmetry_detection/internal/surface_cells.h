@@ -48,6 +48,7 @@ public:
   const Eigen::Vector3d& centroid(std::size_t c) const { return m_centroids[c]; }
   // a cell is many elements: its centroids tell enough
   void add_inner_points(std::size_t, std::vector<Eigen::Vector3d>&) const {}
+  bool may_map_in_part(std::size_t, double) const { return false; }
   const Eigen::Vector3d& normal(std::size_t c) const { return m_normals[c]; }
   double area(std::size_t c) const { return m_areas[c]; }
   double total_area() const { return m_fine.total_area(); }
