@@ -578,14 +578,16 @@ private:
 // points inside a face that may map in part only (`may_map_in_part()`)
 // within twice the tolerance. The centroid stands for a face a few
 // tolerances across; a larger one (coarse CAD meshes) may map in part
-// only: 6 symmetries of CGAL's hole.off claimed all of it while 88% maps
-// (7 points of each face against an AABB tree), and those of P.off, an
-// extruded letter, took in whole faces of which only the centroid maps,
-// and lost their exact partial symmetries to refinement on them. The
+// only: the regions of CGAL's P.off, an extruded letter, and u.off took in
+// whole faces of which only the centroid maps (3 of each claimed 5 to 16%
+// of the area more than maps at 7 points of each face, against an AABB
+// tree), and lost exact partial symmetries to refinement on them. The
 // points halfway to the corners are allowed twice the tolerance: an
 // approximate symmetry's error grows across a large face (the second
 // mirror of CGAL's double-torus-example.off, within 4.6e-3 of the
-// diagonal at 2.65e-3 of tolerance, lost at the tolerance).
+// diagonal at 2.65e-3 of tolerance, was lost at the tolerance; at twice
+// it, 6 near-symmetries of hole.off that map 88% of it claim all of it,
+// as they did before this test).
 template <class Surface>
 bool maps_onto(const Surface& surface, const Eigen::Matrix4d& T, const Eigen::Matrix3d& normal_map, std::size_t f,
                double tolerance)
