@@ -44,6 +44,17 @@ std::string data_file(const std::string& name)
   return path;
 }
 
+// the triangles of a triangle mesh, in face order (that of a Surface_index on it)
+std::vector<sd_test::K::Triangle_3> triangles_of(const Mesh& m)
+{
+  std::vector<sd_test::K::Triangle_3> triangles;
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    triangles.emplace_back(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+  }
+  return triangles;
+}
+
 } // namespace
 
 TEST(SampleSurface, TorusCurvaturesMatchTheory)
@@ -798,11 +809,7 @@ TEST(SurfaceIndex, QueriesAgreeWithBruteForceOnFacesOfManySizes)
   CGAL::Polygon_mesh_processing::triangulate_faces(m);
   const SD::internal::Surface_index surface(m, get(CGAL::vertex_point, m), 0., false, CGAL::Parallel_if_available_tag());
   typedef sd_test::K K;
-  std::vector<K::Triangle_3> triangles;
-  for(auto f : faces(m)) {
-    const auto h = halfedge(f, m);
-    triangles.emplace_back(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
-  }
+  const std::vector<K::Triangle_3> triangles = triangles_of(m);
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
@@ -886,17 +893,14 @@ TEST(SurfaceIndex, NearFaceIsNotThePlaneOfAFaceBeyondItsEdges)
   // is (the triangles, brute force), and within the bound, not beyond it,
   // where the surface is
   const double bound = 0.05;
+  const std::vector<sd_test::K::Triangle_3> triangles = triangles_of(fold);
   for(double z : {0., 0.5 * bound})
     for(int i = 0; i <= 22; ++i)
       for(int j = 0; j <= 24; ++j) {
         const Eigen::Vector3d p(-0.6 + 0.1 * i, -0.8 + 0.1 * j, z);
         double exact = std::numeric_limits<double>::infinity();
-        for(auto face : faces(fold)) {
-          std::vector<P> t;
-          for(auto v : vertices_around_face(halfedge(face, fold), fold))
-            t.push_back(fold.point(v));
-          exact = (std::min)(exact, std::sqrt(CGAL::squared_distance(P(p.x(), p.y(), p.z()), sd_test::K::Triangle_3(t[0], t[1], t[2]))));
-        }
+        for(const sd_test::K::Triangle_3& t : triangles)
+          exact = (std::min)(exact, std::sqrt(CGAL::squared_distance(P(p.x(), p.y(), p.z()), t)));
         const double near = surface.near_face(p, bound).first;
         ASSERT_GE(near, exact - 1e-12) << "point " << p.transpose();
         if(exact <= bound) {
@@ -921,11 +925,7 @@ TEST(SurfaceIndex, NearFaceIsWithinTheBoundOnTheSurfaceOfACoarseCadPart)
   CGAL::Polygon_mesh_processing::triangulate_faces(m);
   const SD::internal::Surface_index surface(m, get(CGAL::vertex_point, m));
   typedef sd_test::K K;
-  std::vector<K::Triangle_3> triangles;
-  for(auto f : faces(m)) {
-    const auto h = halfedge(f, m);
-    triangles.emplace_back(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
-  }
+  const std::vector<K::Triangle_3> triangles = triangles_of(m);
   const double bound = 0.01;
   sd_test::Random rnd(43);
   for(std::size_t f = 0; f < triangles.size(); ++f)
