@@ -13,6 +13,8 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Intersections_3/Bbox_3_Sphere_3.h>
+#include <CGAL/Intersections_3/Sphere_3_Triangle_3.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -249,8 +251,9 @@ public:
   // the nearest. So: the distance to that face if p lies over it within
   // the bound; else the nearest of it and its neighbours, if within the
   // bound or if the surface cannot be (the centroid's distance less the
-  // faces' reach bounds it from below); else the distance to the surface
-  // (closest()). A denoised surface is its smoothed planes
+  // faces' reach bounds it from below, and no face may meet the ball of the
+  // bound: meets_ball()); else the distance to the surface (closest()). A
+  // denoised surface is its smoothed planes
   // (near_smoothed_plane()).
   std::pair<double, std::size_t> near_face(const Eigen::Vector3d& p,
                                            double bound = std::numeric_limits<double>::infinity()) const
@@ -269,7 +272,7 @@ public:
         near = {e2, g};
     });
     near.first = std::sqrt(near.first);
-    if(near.first <= bound || std::sqrt(d2) - m_reach > bound)
+    if(near.first <= bound || std::sqrt(d2) - m_reach > bound || !meets_ball(p, bound))
       return near;
     const auto hit = closest(p);
     return {(hit.first - p).norm(), hit.second};
@@ -324,6 +327,18 @@ private:
       return false;
     distance = std::abs(n.dot(p - c[0])) / norm;
     return true;
+  }
+
+  // Whether a face meets the ball of radius `bound` about p, where the
+  // centroid of every face is farther than the bound (a face within the
+  // bound then crosses the ball's sphere, which the AABB tree tells
+  // exploring the ball only). closest() explores the ball up to the nearest
+  // face: most points that an approximate transformation maps near the
+  // surface of a coarse CAD part are beyond the bound, and on CGAL's
+  // pinion.off their closest points were a quarter of the group stage.
+  bool meets_ball(const Eigen::Vector3d& p, double bound) const
+  {
+    return m_tree.do_intersect(Kernel::Sphere_3(Kernel::Point_3(p.x(), p.y(), p.z()), bound * bound));
   }
 
   double squared_distance_to_face(const Eigen::Vector3d& p, std::size_t f) const
