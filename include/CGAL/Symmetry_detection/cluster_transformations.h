@@ -193,7 +193,12 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
   std::vector<std::pair<Key, std::size_t> > binned; // sorted: each cell's votes contiguous, in vote order
   binned.reserve(ids.size());
   const double a = std::sqrt(metric.alpha()), b = std::sqrt(metric.beta()), g = std::sqrt(metric.gamma());
-  auto bin = [cell](double x) { return static_cast<long long>(std::floor(x / cell)); };
+  // (clamped: a vote of a degenerate input may be huge, 9e51 cells away in a
+  // fuzzed STL file, and converting that to an integer is undefined)
+  auto bin = [cell](double x) {
+    const double q = std::floor(x / cell), limit = 1e18;
+    return static_cast<long long>(q < limit ? (q > -limit ? q : -limit) : limit);
+  };
   for(std::size_t id : ids) {
     const auto& l = logs[id];
     const Eigen::Vector3d omega = l.template head<3>(), u = l.template segment<3>(3);
