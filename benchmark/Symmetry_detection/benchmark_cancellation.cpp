@@ -7,8 +7,12 @@
 // the time from that moment to the function's return, and the symmetries
 // the cancelled runs output (none is right). Inputs: a CGAL mesh (default refined_elephant.off, 89k
 // faces), a ring of 8 copies of a blob, and a wavy height field of 1M faces.
-// Usage: benchmark_cancellation [mesh.off]
+// Then the same for find_symmetry_group() after a detection, on CGAL meshes
+// whose group takes long (pinion.off, cube-meshed.off): the output of a
+// cancelled search is its elements and the composed symmetries it appended.
+// Usage: benchmark_cancellation [mesh.off | --groups]   (--groups: the group rows only)
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #include "scenes.h" // the tests' procedural meshes
 #include "wavy_height_field.h"
@@ -62,10 +66,42 @@ static double latency(const Mesh& m, double after, std::size_t& found_count)
   return (std::max)(0., ms(t0, Clock::now()) - after);
 }
 
-static void row(const std::string& name, const Mesh& m)
+// The same for find_symmetry_group() on the symmetries `detected` with `stats`.
+static double record_group(const Mesh& m, const std::vector<SD::Symmetry>& detected, const SD::Detection_statistics& stats,
+                           std::vector<std::pair<double, double> >& calls)
+{
+  std::vector<SD::Symmetry> symmetries = detected;
+  const auto t0 = Clock::now();
+  const std::function<bool(double)> callback = [&](double x) {
+    calls.emplace_back(ms(t0, Clock::now()), x);
+    return true;
+  };
+  SD::find_symmetry_group<Par>(m, symmetries, stats, CGAL::parameters::callback(callback));
+  return ms(t0, Clock::now());
+}
+
+static double group_latency(const Mesh& m, const std::vector<SD::Symmetry>& detected,
+                            const SD::Detection_statistics& stats, double after, std::size_t& output)
+{
+  std::vector<SD::Symmetry> symmetries = detected;
+  const auto t0 = Clock::now();
+  bool refused = false;
+  const std::function<bool(double)> callback = [&](double) {
+    refused = refused || ms(t0, Clock::now()) >= after;
+    return !refused;
+  };
+  const SD::Symmetry_group group = SD::find_symmetry_group<Par>(m, symmetries, stats, CGAL::parameters::callback(callback));
+  output = refused ? group.elements.size() + (symmetries.size() - detected.size()) : 0;
+  return (std::max)(0., ms(t0, Clock::now()) - after);
+}
+
+// one row of the table: `record` is an uncancelled run, `latency` one
+// cancelled after some ms (and what it output)
+template <class Record, class Latency>
+static void print_row(const std::string& name, const Mesh& m, const Record& record, const Latency& latency)
 {
   std::vector<std::pair<double, double> > calls;
-  const double total = record(m, calls);
+  const double total = record(calls);
   double gap = calls.empty() ? total : calls.front().first, gap_at = 0.;
   for(std::size_t k = 1; k < calls.size(); ++k)
     if(calls[k].first - calls[k - 1].first > gap) {
@@ -76,7 +112,7 @@ static void row(const std::string& name, const Mesh& m)
   std::size_t leaked = 0;
   for(int k = 0; k < 10; ++k) {
     std::size_t found = 0;
-    waits.push_back(latency(m, total * (0.05 + 0.1 * k), found));
+    waits.push_back(latency(total * (0.05 + 0.1 * k), found));
     leaked += found;
   }
   std::sort(waits.begin(), waits.end());
@@ -85,16 +121,44 @@ static void row(const std::string& name, const Mesh& m)
               waits.back(), leaked);
 }
 
+static void row(const std::string& name, const Mesh& m)
+{
+  print_row(name, m, [&](std::vector<std::pair<double, double> >& calls) { return record(m, calls); },
+            [&](double after, std::size_t& found) { return latency(m, after, found); });
+}
+
+static void group_row(const std::string& file)
+{
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/" + file, m) || is_empty(m)) {
+    std::fprintf(stderr, "benchmark_cancellation: cannot read %s\n", file.c_str());
+    return;
+  }
+  std::vector<SD::Symmetry> detected;
+  SD::Detection_statistics stats;
+  SD::detect_symmetries<Par>(m, std::back_inserter(detected), CGAL::parameters::default_values(), &stats);
+  print_row(file + " (group)", m,
+            [&](std::vector<std::pair<double, double> >& calls) { return record_group(m, detected, stats, calls); },
+            [&](double after, std::size_t& output) { return group_latency(m, detected, stats, after, output); });
+}
+
 int main(int argc, char** argv)
 {
-  const std::string path = argc > 1 ? argv[1] : std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/refined_elephant.off";
+  const bool groups_only = argc > 1 && std::string(argv[1]) == "--groups";
+  const std::string path = argc > 1 && !groups_only ? argv[1] : std::string(SYMMETRY_DETECTION_DATA_DIR) + "/meshes/refined_elephant.off";
   Mesh input;
-  if(!CGAL::IO::read_polygon_mesh(path, input) || is_empty(input)) {
+  if(!groups_only && (!CGAL::IO::read_polygon_mesh(path, input) || is_empty(input))) {
     std::fprintf(stderr, "benchmark_cancellation: cannot read %s\n", path.c_str());
     return 1;
   }
   std::printf("%-26s %9s %9s %7s %9s %6s %9s %9s %7s\n", "input", "faces", "run ms", "calls", "gap ms", "at",
               "median ms", "worst ms", "output");
+  const char* const group_files[] = {"pinion.off", "cube-meshed.off"};
+  if(groups_only) {
+    for(const char* file : group_files)
+      group_row(file);
+    return 0;
+  }
   row(path.substr(path.find_last_of('/') + 1), input);
   sd_test::Random rnd(48);
   row("ring of 8 blobs", sd_test::copies(sd_test::blob(49, 96, 48),
@@ -102,5 +166,7 @@ int main(int argc, char** argv)
                                                                         M_PI / 4, 0),
                                                          8, sd_test::rigid(rnd.rotation(), Eigen::Vector3d(4, 0, 0)))));
   row("wavy 707x707", wavy_height_field(707));
+  for(const char* file : group_files)
+    group_row(file);
   return 0;
 }

@@ -297,17 +297,18 @@ int main(int argc, char** argv)
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - orbits_start).count();
     // the point group, after the orbits (whose members index the detected
     // symmetries): its composed elements are appended to the symmetries
+    // (a signal cancels it too: its search took seconds on CAD parts)
     SD::Symmetry_group group;
     const auto group_start = std::chrono::steady_clock::now();
+    const auto group_np = CGAL::parameters::random_seed(options.seed).callback(
+        std::function<bool(double)>([](double) { return !interrupted; }));
     if(options.group && points.empty())
-      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats,
-                                                                       CGAL::parameters::random_seed(options.seed));
+      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats, group_np);
     else if(options.group)
       group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
           points, symmetries, stats,
-          CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
-              .random_seed(options.seed));
+          group_np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
     const double group_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - group_start).count();
     stop_if_interrupted();

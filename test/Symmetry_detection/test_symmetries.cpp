@@ -957,6 +957,55 @@ INSTANTIATE_TEST_SUITE_P(
 // maps each vertex onto a vertex, to 1e-5 of the diagonal (it was 2e-3 to
 // 9e-3 when the refinement saw the centroids only), as is and under a
 // random similarity.
+// find_symmetry_group() asks the callback during its search, with
+// fractions that never decrease, up to 1, and gives the same group;
+// refused at any of its calls, from the first to the last, it returns C1
+// with no element, leaves the symmetries as given (no composed element
+// appended), and does not ask again.
+TEST(FindSymmetryGroup, CallbackCancelsAtAnyCallAndLeavesTheSymmetries)
+{
+  const Mesh mesh = read_cgal_mesh("cheese-box.off"); // Oh: most of its 47 elements are composed
+  ASSERT_FALSE(mesh.is_empty());
+  SD::Detection_statistics stats;
+  std::vector<SD::Symmetry> detected;
+  SD::detect_symmetries<Par>(mesh, std::back_inserter(detected), CGAL::parameters::random_seed(1), &stats);
+  std::vector<SD::Symmetry> completed = detected;
+  const SD::Symmetry_group expected = SD::find_symmetry_group<Par>(mesh, completed, stats);
+  ASSERT_EQ(expected.name, "Oh");
+  ASSERT_GT(completed.size(), detected.size());
+  std::vector<double> reported;
+  const std::size_t never = std::numeric_limits<std::size_t>::max();
+  std::vector<SD::Symmetry> symmetries;
+  auto run = [&](std::size_t refuse_at, std::size_t& calls_after) {
+    reported.clear();
+    calls_after = 0;
+    symmetries = detected;
+    return SD::find_symmetry_group<Par>(mesh, symmetries, stats, CGAL::parameters::callback(std::function<bool(double)>([&](double x) {
+      reported.push_back(x);
+      calls_after += reported.size() > refuse_at + 1;
+      // (a cancelled run may be asked fewer times: it is refused at its end if not before)
+      return refuse_at == never || (reported.size() <= refuse_at && x < 1.);
+    })));
+  };
+  std::size_t after = 0;
+  const SD::Symmetry_group full_group = run(never, after);
+  EXPECT_EQ(full_group.name, expected.name);
+  EXPECT_EQ(full_group.order, expected.order);
+  EXPECT_EQ(full_group.elements.size(), expected.elements.size());
+  EXPECT_EQ(symmetries.size(), completed.size());
+  const std::vector<double> full = reported;
+  ASSERT_GE(full.size(), 1u);
+  EXPECT_EQ(full.back(), 1.);
+  EXPECT_TRUE(std::is_sorted(full.begin(), full.end()));
+  for(std::size_t k : {std::size_t(0), full.size() / 2, full.size() - 1}) {
+    const SD::Symmetry_group group = run(k, after);
+    EXPECT_EQ(group.name, "C1") << "refused at call " << k << " of " << full.size();
+    EXPECT_TRUE(group.elements.empty()) << "refused at call " << k;
+    EXPECT_EQ(symmetries.size(), detected.size()) << "refused at call " << k;
+    EXPECT_EQ(after, 0u) << "asked again after refusing at call " << k;
+  }
+}
+
 TEST(DetectSymmetries, CoarsePolytopesGetExactSymmetries)
 {
   sd_test::Random rnd(71);

@@ -9,6 +9,7 @@
 #include <CGAL/Symmetry_detection/internal/point_group.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 
 #include <CGAL/for_each.h>
 
@@ -100,6 +101,11 @@ struct Group_context
   // equator, at 2.8 times the floor). Infinite on a clean input.
   double error_limit = std::numeric_limits<double>::infinity();
   bool has_error_limit() const { return error_limit < std::numeric_limits<double>::infinity(); }
+  // The `callback` of the search, asked at each test of a transformation
+  // (holds()), the unit of its work: once it has refused, every test fails
+  // at once and the search ends in a few milliseconds (its result unused).
+  Progress* progress = nullptr;
+  bool cancelled() const { return progress != nullptr && progress->cancelled(); }
 
   // `scale`: the input's length scale (`Detection_statistics::scale`);
   // `seed`: of the probes' choice
@@ -170,6 +176,8 @@ struct Group_context
   // percent), which rejects most at an eighth of the cost.
   bool holds(const Eigen::Matrix4d& T) const
   {
+    if(progress != nullptr && !(*progress)(0.))
+      return false;
     const bool limited = has_error_limit();
     if(limited && !mean_error_at_most(T, 1.25 * error_limit, coarse_probes))
       return false;
@@ -300,7 +308,7 @@ Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::M
   std::vector<char> mapped(all.size(), 0);
   CGAL::for_each<ConcurrencyTag>(all, [&](std::size_t f) {
     mapped[f] = maps_onto(surface, T, normal_map, f, context.tolerance) ? 1 : 0;
-    return true;
+    return !context.cancelled(); // (the result is then dropped)
   });
   Symmetry s;
   s.matrix = T;
@@ -608,11 +616,18 @@ double global_area_ratio(const Detection_statistics& statistics, const NamedPara
   return ratio;
 }
 
+// (once `progress` says the work is cancelled: `C1` with no element, and
+// `symmetries` as given)
 template <class ConcurrencyTag, class Surface>
 Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>& symmetries,
-                                   const Detection_statistics& statistics, double global_area, unsigned int seed)
+                                   const Detection_statistics& statistics, double global_area, unsigned int seed,
+                                   Progress& progress)
 {
+  if(progress.cancelled()) // (`surface` may be incomplete)
+    return Symmetry_group();
   Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale, seed);
+  context.progress = &progress;
+  const std::size_t given = symmetries.size();
   Symmetry_group group;
   const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
   if(noise_sets_tolerance(statistics.noise_level, statistics.scale))
@@ -661,6 +676,10 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>
     const std::size_t e = nearest_element(elements, g);
     if(symmetry_of[e] < symmetries.size())
       group.generators.push_back(symmetry_of[e]);
+  }
+  if(!progress.report(1.)) {
+    symmetries.erase(symmetries.begin() + static_cast<std::ptrdiff_t>(given), symmetries.end());
+    return Symmetry_group();
   }
   return group;
 }
@@ -751,10 +770,12 @@ surface if any does), since the finite part may have no room for them.
 \cgalParam{`vertex_point_map`, the points of `mesh`, a readable property map, `get(CGAL::vertex_point\, mesh)`}
 \cgalParam{`parameters::global_area_ratio`, smallest region of an element of the group\, over the total area, `double`, 0.85}
 \cgalParam{`random_seed`, seed of the choice of the probe faces, `unsigned int`, 0}
+\cgalParam{`callback`, called with the progress (0 during the search\, 1 at its end; from the threads of the parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the function then returns `C1` with no element and leaves `symmetries` as given\, within about 20 ms plus the test of one transformation (a few milliseconds) or\, while the surface is indexed\, one step of that (an AABB tree's construction), `std::function<bool(double)>`, none}
 \cgalNamedParamsEnd
 
 \returns the group; its elements index `symmetries`; `C1` with no element
-after a cancelled detection (empty `symmetries`, no tolerance).
+after a cancelled detection (empty `symmetries`, no tolerance) or once
+`callback` has cancelled.
 \pre if there are symmetries, `statistics` are those of their detection (a
 positive tolerance); `global_area_ratio` in (0, 1].
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
@@ -775,11 +796,12 @@ Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry
   const double global_area = internal::global_area_ratio(statistics, np);
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
+  internal::Progress progress = internal::Progress::of(np);
   const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level),
                                         internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
-                                        ConcurrencyTag());
+                                        ConcurrencyTag(), &progress);
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area,
-                                                       internal::random_seed(np));
+                                                       internal::random_seed(np), progress);
 }
 
 /*!
@@ -793,7 +815,7 @@ holds indices of points).
 \param points the input of `detect_symmetries()`
 \param symmetries its output, in its order; the composed elements are appended
 \param statistics what `detect_symmetries()` measured
-\param np `point_map` and `normal_map` (required), `parameters::global_area_ratio` and `random_seed`
+\param np `point_map` and `normal_map` (required), `parameters::global_area_ratio`, `random_seed` and `callback`
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class NamedParameters
 #ifndef DOXYGEN_RUNNING
@@ -808,11 +830,13 @@ Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetr
   const double global_area = internal::global_area_ratio(statistics, np);
   std::vector<Eigen::Vector3d> positions, normals;
   internal::point_set_coordinates(points, np, positions, normals);
+  internal::Progress progress = internal::Progress::of(np);
   const internal::Point_set_index surface(std::move(positions), std::move(normals), ConcurrencyTag(),
                                           internal::normal_smoothing_radius(statistics.noise_level),
-                                          internal::noise_sets_tolerance(statistics.noise_level, statistics.scale));
+                                          internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
+                                          &progress);
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area,
-                                                       internal::random_seed(np));
+                                                       internal::random_seed(np), progress);
 }
 
 } // namespace Symmetry_detection
