@@ -101,11 +101,14 @@ struct Group_context
   // equator, at 2.8 times the floor). Infinite on a clean input.
   double error_limit = std::numeric_limits<double>::infinity();
   bool has_error_limit() const { return error_limit < std::numeric_limits<double>::infinity(); }
-  // The `callback` of the search, asked at each test of a transformation
-  // (holds()), the unit of its work: once it has refused, every test fails
-  // at once and the search ends in a few milliseconds (its result unused).
+  // The `callback` of the search, asked at each test or measure of a
+  // transformation (holds(), mapped_area_ratio(), mapping_error()), the
+  // unit of its work, and at each face of a composed element's region:
+  // once it has refused, every test fails at once and the search ends in a
+  // few milliseconds (its result unused). Asked in holds() alone, it waited
+  // up to 0.65 s on pinion.off, while the candidates' scores were taken.
   Progress* progress = nullptr;
-  bool cancelled() const { return progress != nullptr && progress->cancelled(); }
+  bool go_on() const { return progress == nullptr || (*progress)(0.); }
 
   // `scale`: the input's length scale (`Detection_statistics::scale`);
   // `seed`: of the probes' choice
@@ -149,6 +152,8 @@ struct Group_context
   // orientation kept, or reversed (`reverse`)
   double mapped_area_ratio(const Eigen::Matrix4d& T, bool reverse) const
   {
+    if(!go_on())
+      return 0.;
     const Eigen::Matrix3d normal_map = normals_under(T, reverse);
     double mapped = 0;
     for(std::size_t f : probes)
@@ -176,7 +181,7 @@ struct Group_context
   // percent), which rejects most at an eighth of the cost.
   bool holds(const Eigen::Matrix4d& T) const
   {
-    if(progress != nullptr && !(*progress)(0.))
+    if(!go_on())
       return false;
     const bool limited = has_error_limit();
     if(limited && !mean_error_at_most(T, 1.25 * error_limit, coarse_probes))
@@ -212,6 +217,8 @@ struct Group_context
   // of the surface is the more precise
   double mapping_error(const Eigen::Matrix4d& T) const
   {
+    if(!go_on())
+      return tolerance;
     double sum = 0;
     for(std::size_t f : probes)
       sum += capped_error(T, f);
@@ -308,7 +315,7 @@ Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::M
   std::vector<char> mapped(all.size(), 0);
   CGAL::for_each<ConcurrencyTag>(all, [&](std::size_t f) {
     mapped[f] = maps_onto(surface, T, normal_map, f, context.tolerance) ? 1 : 0;
-    return !context.cancelled(); // (the result is then dropped)
+    return context.go_on(); // (the result is then dropped)
   });
   Symmetry s;
   s.matrix = T;
