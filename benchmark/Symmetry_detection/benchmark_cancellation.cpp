@@ -37,61 +37,30 @@ static double ms(Clock::time_point a, Clock::time_point b)
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// one uncancelled run: the callback's calls (time, progress) and the total
-static double record(const Mesh& m, std::vector<std::pair<double, double> >& calls)
+// one uncancelled run of `run` (a call given a callback): the callback's
+// calls (time, progress) and the total
+template <class Run>
+static double record(const Run& run, std::vector<std::pair<double, double> >& calls)
 {
-  std::vector<SD::Symmetry> found;
   const auto t0 = Clock::now();
-  const std::function<bool(double)> callback = [&](double x) {
+  run(std::function<bool(double)>([&](double x) {
     calls.emplace_back(ms(t0, Clock::now()), x);
     return true;
-  };
-  SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::callback(callback));
+  }));
   return ms(t0, Clock::now());
 }
 
 // one run cancelled after `after` ms: the time from then to the return (0 if
-// it ended before), and how many symmetries it output if cancelled
-static double latency(const Mesh& m, double after, std::size_t& found_count)
+// it ended before), and whether it was refused
+template <class Run>
+static double latency(const Run& run, double after, bool& refused)
 {
-  std::vector<SD::Symmetry> found;
   const auto t0 = Clock::now();
-  bool refused = false;
-  const std::function<bool(double)> callback = [&](double) {
+  refused = false;
+  run(std::function<bool(double)>([&](double) {
     refused = refused || ms(t0, Clock::now()) >= after;
     return !refused;
-  };
-  SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::callback(callback));
-  found_count = refused ? found.size() : 0;
-  return (std::max)(0., ms(t0, Clock::now()) - after);
-}
-
-// The same for find_symmetry_group() on the symmetries `detected` with `stats`.
-static double record_group(const Mesh& m, const std::vector<SD::Symmetry>& detected, const SD::Detection_statistics& stats,
-                           std::vector<std::pair<double, double> >& calls)
-{
-  std::vector<SD::Symmetry> symmetries = detected;
-  const auto t0 = Clock::now();
-  const std::function<bool(double)> callback = [&](double x) {
-    calls.emplace_back(ms(t0, Clock::now()), x);
-    return true;
-  };
-  SD::find_symmetry_group<Par>(m, symmetries, stats, CGAL::parameters::callback(callback));
-  return ms(t0, Clock::now());
-}
-
-static double group_latency(const Mesh& m, const std::vector<SD::Symmetry>& detected,
-                            const SD::Detection_statistics& stats, double after, std::size_t& output)
-{
-  std::vector<SD::Symmetry> symmetries = detected;
-  const auto t0 = Clock::now();
-  bool refused = false;
-  const std::function<bool(double)> callback = [&](double) {
-    refused = refused || ms(t0, Clock::now()) >= after;
-    return !refused;
-  };
-  const SD::Symmetry_group group = SD::find_symmetry_group<Par>(m, symmetries, stats, CGAL::parameters::callback(callback));
-  output = refused ? group.elements.size() + (symmetries.size() - detected.size()) : 0;
+  }));
   return (std::max)(0., ms(t0, Clock::now()) - after);
 }
 
@@ -123,8 +92,18 @@ static void print_row(const std::string& name, const Mesh& m, const Record& reco
 
 static void row(const std::string& name, const Mesh& m)
 {
-  print_row(name, m, [&](std::vector<std::pair<double, double> >& calls) { return record(m, calls); },
-            [&](double after, std::size_t& found) { return latency(m, after, found); });
+  std::vector<SD::Symmetry> found;
+  auto run = [&](const std::function<bool(double)>& callback) {
+    found.clear();
+    SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::callback(callback));
+  };
+  print_row(name, m, [&](std::vector<std::pair<double, double> >& calls) { return record(run, calls); },
+            [&](double after, std::size_t& output) {
+              bool refused;
+              const double wait = latency(run, after, refused);
+              output = refused ? found.size() : 0;
+              return wait;
+            });
 }
 
 static void group_row(const std::string& file)
@@ -137,9 +116,19 @@ static void group_row(const std::string& file)
   std::vector<SD::Symmetry> detected;
   SD::Detection_statistics stats;
   SD::detect_symmetries<Par>(m, std::back_inserter(detected), CGAL::parameters::default_values(), &stats);
-  print_row(file + " (group)", m,
-            [&](std::vector<std::pair<double, double> >& calls) { return record_group(m, detected, stats, calls); },
-            [&](double after, std::size_t& output) { return group_latency(m, detected, stats, after, output); });
+  std::vector<SD::Symmetry> symmetries;
+  SD::Symmetry_group group;
+  auto run = [&](const std::function<bool(double)>& callback) {
+    symmetries = detected;
+    group = SD::find_symmetry_group<Par>(m, symmetries, stats, CGAL::parameters::callback(callback));
+  };
+  print_row(file + " (group)", m, [&](std::vector<std::pair<double, double> >& calls) { return record(run, calls); },
+            [&](double after, std::size_t& output) {
+              bool refused;
+              const double wait = latency(run, after, refused);
+              output = refused ? group.elements.size() + (symmetries.size() - detected.size()) : 0;
+              return wait;
+            });
 }
 
 int main(int argc, char** argv)
