@@ -186,11 +186,17 @@ struct Group_context
     const bool limited = has_error_limit();
     if(limited && !mean_error_at_most(T, 1.25 * error_limit, coarse_probes))
       return false;
+    // The boundary first: a near-symmetry of a sheet maps most of its area
+    // and little of its boundary. Most of the 3600 directions that
+    // search_circle() tests in the plane of CGAL's plane.off (a square of
+    // 1600 faces) pass the area test: its group took 3.2 s, 0.2 s so.
+    if(!maps_boundary_at_least(T, 0.5))
+      return false;
     auto maps_area = [&](bool reverse) {
       return maps_area_at_least(T, global_area - 0.1, reverse, coarse_probes, coarse_probe_area) &&
              maps_area_at_least(T, global_area, reverse, probes, probe_area);
     };
-    return (maps_area(false) || (may_reverse() && maps_area(true))) && maps_boundary_at_least(T, 0.5) &&
+    return (maps_area(false) || (may_reverse() && maps_area(true))) &&
            (!limited || mean_error_at_most(T, error_limit, probes));
   }
 
