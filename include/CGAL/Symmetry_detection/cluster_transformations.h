@@ -179,6 +179,17 @@ struct Vote_index
   }
 };
 
+constexpr long long grid_limit = 1000000000000000000LL;
+
+// floor(x / cell), clamped to +-1e18: a vote of a degenerate input may be
+// huge (9e51 cells away in a fuzzed STL file), and converting that (or
+// NaN, which goes to the upper end) to an integer is undefined
+inline long long grid_coordinate(double x, double cell)
+{
+  const double q = std::floor(x / cell);
+  return static_cast<long long>(q < grid_limit ? (q > -grid_limit ? q : -grid_limit) : grid_limit);
+}
+
 // Seeds from the most populated cells of a grid of size `cell` over
 // rotation-invariant features of the votes (angle, translation along the
 // axis, distance of the axis, |log-scale|; for small rotations the length of
@@ -193,12 +204,7 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
   std::vector<std::pair<Key, std::size_t> > binned; // sorted: each cell's votes contiguous, in vote order
   binned.reserve(ids.size());
   const double a = std::sqrt(metric.alpha()), b = std::sqrt(metric.beta()), g = std::sqrt(metric.gamma());
-  // (clamped: a vote of a degenerate input may be huge, 9e51 cells away in a
-  // fuzzed STL file, and converting that to an integer is undefined)
-  auto bin = [cell](double x) {
-    const double q = std::floor(x / cell), limit = 1e18;
-    return static_cast<long long>(q < limit ? (q > -limit ? q : -limit) : limit);
-  };
+  auto bin = [cell](double x) { return grid_coordinate(x, cell); };
   for(std::size_t id : ids) {
     const auto& l = logs[id];
     const Eigen::Vector3d omega = l.template head<3>(), u = l.template segment<3>(3);
@@ -233,6 +239,101 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
   }
   std::sort(seeds.begin(), seeds.end());
   return seeds;
+}
+
+// For each vote of `ids`, the index of the nearest of `centers` within 3
+// sigma (`centers.size()` if none; of centers as near, the lowest index).
+// The votes are taken by cells of side sigma of the index's key space, and
+// one query per cell, within 4 sigma of its middle (and of the middle's
+// opposite), finds every center within 3 sigma of its votes (and of their
+// opposites): on CGAL's blade.off (1.75 million votes) the queries of
+// each vote were 15% of the whole detection's time, and the distances 8%,
+// which the keys' distance, a bound of the metric's, now mostly spares.
+// A cell of few votes (scattered votes:
+// most of refined_elephant.off's) or at the grid's limit (a huge or NaN
+// vote: no meaningful middle) has its votes queried one by one.
+template <class ConcurrencyTag, class Logs, class Log, class Metric>
+std::vector<std::size_t> nearest_centers(const Logs& logs, const std::vector<std::size_t>& ids,
+                                         const std::vector<Log>& centers, const Metric& metric, double sigma,
+                                         Progress& progress)
+{
+  std::vector<std::size_t> center_ids(centers.size());
+  std::iota(center_ids.begin(), center_ids.end(), std::size_t(0));
+  const Vote_index index(centers, center_ids, metric.alpha(), metric.gamma());
+  std::vector<Vote_index::Key> keys;
+  for(std::size_t t = 0; t < centers.size(); ++t)
+    keys.push_back(index.key(centers[t], 1., t));
+  typedef std::array<long long, 4> Cell;
+  // (below half a million votes, the binning's sort costs more than it
+  // saves: refined_elephant.off, 146,000 votes a pass, took 15% longer;
+  // each vote is then a cell of its own)
+  const bool by_cells = ids.size() >= (std::size_t(1) << 19);
+  std::vector<std::pair<Cell, std::size_t> > binned(ids.size()); // sorted: each cell's votes contiguous
+  for(std::size_t k = 0; k < ids.size(); ++k) {
+    binned[k].second = k;
+    if(!by_cells)
+      continue;
+    const Vote_index::Key key = index.key(logs[ids[k]], 1., k);
+    for(int i = 0; i < 4; ++i)
+      binned[k].first[i] = grid_coordinate(key.x[i], sigma);
+  }
+  if(by_cells)
+    std::sort(binned.begin(), binned.end());
+  std::vector<std::size_t> starts;
+  for(std::size_t k = 0; k < binned.size(); ++k)
+    if(k == 0 || !by_cells || binned[k].first != binned[k - 1].first)
+      starts.push_back(k);
+  std::vector<std::size_t> cells(starts.size());
+  std::iota(cells.begin(), cells.end(), std::size_t(0));
+  starts.push_back(binned.size());
+  const double reach2 = 9. * sigma * sigma;
+  // a cell of fewer votes queries each of them (within 3 sigma: a ball of
+  // 4 sigma is 3.2 times the volume)
+  const std::size_t shared_query = 4;
+  std::vector<std::size_t> nearest(ids.size(), centers.size());
+  CGAL::for_each<ConcurrencyTag>(cells, [&](std::size_t c) {
+    if(!progress(0.9))
+      return false;
+    const Cell& cell = binned[starts[c]].first;
+    const bool one_by_one = starts[c + 1] - starts[c] < shared_query ||
+        std::any_of(cell.begin(), cell.end(), [](long long x) { return x <= -grid_limit || x >= grid_limit; });
+    std::vector<std::size_t> candidates;
+    if(!one_by_one) {
+      Log middle = Log::Zero();
+      for(int i = 0; i < 3; ++i)
+        middle[i] = (double(cell[i]) + 0.5) * sigma / index.sqrt_alpha;
+      middle[6] = (double(cell[3]) + 0.5) * sigma / index.sqrt_gamma;
+      // (a little more than 4 sigma, for the rounding of the middle)
+      index.visit(middle, 4.01 * sigma, 0, [&](std::size_t t) { candidates.push_back(t); });
+      std::sort(candidates.begin(), candidates.end());
+    }
+    for(std::size_t j = starts[c]; j < starts[c + 1]; ++j) {
+      const std::size_t k = binned[j].second;
+      if(one_by_one) {
+        candidates = index.near(logs[ids[k]], 3. * sigma);
+        std::sort(candidates.begin(), candidates.end());
+      }
+      const Vote_index::Key x = index.key(logs[ids[k]], 1., k);
+      double best = reach2;
+      for(std::size_t t : candidates) {
+        // the key's distance bounds the metric's (up to rounding: the margin)
+        double plus = 0, minus = 0;
+        for(int i = 0; i < 4; ++i) {
+          plus += CGAL::square(keys[t].x[i] - x.x[i]);
+          minus += CGAL::square(keys[t].x[i] + x.x[i]);
+        }
+        if((std::min)(plus, minus) > best * (1. + 1e-9))
+          continue;
+        const double d = metric.inverse_aware_distance(centers[t], logs[ids[k]]);
+        if(d < best) {
+          best = d;
+          nearest[k] = t;
+        }
+      }
+    }
+    return true;
+  });
+  return nearest;
 }
 
 // Up to `count` votes of highest kernel density among `n_probes` of `ids`
@@ -472,29 +573,12 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
       }
     }
 
-    // each vote joins its nearest mode within 3 sigma (modes indexed like votes)
+    // each vote joins its nearest mode within 3 sigma
     std::vector<Log> centers(found.size());
-    std::vector<std::size_t> center_ids(found.size());
-    for(std::size_t c = 0; c < found.size(); ++c) {
+    for(std::size_t c = 0; c < found.size(); ++c)
       centers[c] = found[c].center;
-      center_ids[c] = c;
-    }
-    const internal::Vote_index center_index(centers, center_ids, metric.alpha(), metric.gamma());
-    std::vector<std::size_t> nearest(ids.size(), found.size()), slots(ids.size());
-    std::iota(slots.begin(), slots.end(), std::size_t(0));
-    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
-      if(!progress(0.9))
-        return false;
-      double best = reach2;
-      for(std::size_t c : center_index.near(logs[ids[k]], 3. * sigma)) {
-        const double d = metric.inverse_aware_distance(found[c].center, logs[ids[k]]);
-        if(d < best) {
-          best = d;
-          nearest[k] = c;
-        }
-      }
-      return true;
-    });
+    const std::vector<std::size_t> nearest =
+        internal::nearest_centers<ConcurrencyTag>(logs, ids, centers, metric, sigma, progress);
     if(progress.cancelled())
       return std::vector<Cluster>();
     for(std::size_t k = 0; k < ids.size(); ++k) // in vote order
@@ -536,7 +620,9 @@ so a small cluster can share its cells with many scattered votes); each climbs t
 closer than \f$ \sigma \f$ merge, modes within \f$ 3\sigma \f$ of the
 identity are dropped (nearby samples of one part vote for it; mirrored
 modes there are kept: they are the reference reflection), and every vote
-joins the nearest mode within \f$ 3\sigma \f$. Neighbours are found with a k-d tree on the rotation
+joins the nearest mode within \f$ 3\sigma \f$ (of modes as near, the
+densest; from half a million votes on, the votes are grouped by cells of
+side \f$ \sigma \f$ of the k-d tree's key, each cell asking the tree once). Neighbours are found with a k-d tree on the rotation
 and scale parts, which holds exactly the votes that pass the lower bound
 \f$ \alpha|\omega|^2 + \gamma s^2 \le 9\sigma^2 \f$, before any exact
 distance. The work is bounded by the number of votes, not by their density:
