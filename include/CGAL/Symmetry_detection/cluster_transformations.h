@@ -241,6 +241,39 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
   return seeds;
 }
 
+typedef std::array<long long, 4> Vote_cell;
+
+// The positions k of the votes `ids` with the cell of side `sigma` of
+// `index`'s key space that each is in, sorted by cell (each cell's votes
+// contiguous, in vote order); `starts` receives where each cell begins,
+// and the end. Below half a million votes, each vote is a cell of its own
+// (of zero coordinates): there the sort costs more than it saves
+// (refined_elephant.off, 146,000 votes a pass: 15% longer).
+template <class Logs>
+std::vector<std::pair<Vote_cell, std::size_t> > vote_cells(const Logs& logs, const std::vector<std::size_t>& ids,
+                                                           const Vote_index& index, double sigma,
+                                                           std::vector<std::size_t>& starts)
+{
+  const bool by_cells = ids.size() >= (std::size_t(1) << 19);
+  std::vector<std::pair<Vote_cell, std::size_t> > binned(ids.size());
+  for(std::size_t k = 0; k < ids.size(); ++k) {
+    binned[k].second = k;
+    if(!by_cells)
+      continue;
+    const Vote_index::Key key = index.key(logs[ids[k]], 1., k);
+    for(int i = 0; i < 4; ++i)
+      binned[k].first[i] = grid_coordinate(key.x[i], sigma);
+  }
+  if(by_cells)
+    std::sort(binned.begin(), binned.end());
+  starts.clear();
+  for(std::size_t k = 0; k < binned.size(); ++k)
+    if(k == 0 || !by_cells || binned[k].first != binned[k - 1].first)
+      starts.push_back(k);
+  starts.push_back(binned.size());
+  return binned;
+}
+
 // For each vote of `ids`, the index of the nearest of `centers` within 3
 // sigma (`centers.size()` if none; of centers as near, the lowest index).
 // The votes are taken by cells of side sigma of the index's key space, and
@@ -263,29 +296,10 @@ std::vector<std::size_t> nearest_centers(const Logs& logs, const std::vector<std
   std::vector<Vote_index::Key> keys;
   for(std::size_t t = 0; t < centers.size(); ++t)
     keys.push_back(index.key(centers[t], 1., t));
-  typedef std::array<long long, 4> Cell;
-  // (below half a million votes, the binning's sort costs more than it
-  // saves: refined_elephant.off, 146,000 votes a pass, took 15% longer;
-  // each vote is then a cell of its own)
-  const bool by_cells = ids.size() >= (std::size_t(1) << 19);
-  std::vector<std::pair<Cell, std::size_t> > binned(ids.size()); // sorted: each cell's votes contiguous
-  for(std::size_t k = 0; k < ids.size(); ++k) {
-    binned[k].second = k;
-    if(!by_cells)
-      continue;
-    const Vote_index::Key key = index.key(logs[ids[k]], 1., k);
-    for(int i = 0; i < 4; ++i)
-      binned[k].first[i] = grid_coordinate(key.x[i], sigma);
-  }
-  if(by_cells)
-    std::sort(binned.begin(), binned.end());
   std::vector<std::size_t> starts;
-  for(std::size_t k = 0; k < binned.size(); ++k)
-    if(k == 0 || !by_cells || binned[k].first != binned[k - 1].first)
-      starts.push_back(k);
-  std::vector<std::size_t> cells(starts.size());
+  const std::vector<std::pair<Vote_cell, std::size_t> > binned = vote_cells(logs, ids, index, sigma, starts);
+  std::vector<std::size_t> cells(starts.size() - 1);
   std::iota(cells.begin(), cells.end(), std::size_t(0));
-  starts.push_back(binned.size());
   const double reach2 = 9. * sigma * sigma;
   // a cell of fewer votes queries each of them (within 3 sigma: a ball of
   // 4 sigma is 3.2 times the volume)
@@ -294,7 +308,7 @@ std::vector<std::size_t> nearest_centers(const Logs& logs, const std::vector<std
   CGAL::for_each<ConcurrencyTag>(cells, [&](std::size_t c) {
     if(!progress(0.9))
       return false;
-    const Cell& cell = binned[starts[c]].first;
+    const Vote_cell& cell = binned[starts[c]].first;
     const bool one_by_one = starts[c + 1] - starts[c] < shared_query ||
         std::any_of(cell.begin(), cell.end(), [](long long x) { return x <= -grid_limit || x >= grid_limit; });
     std::vector<std::size_t> candidates;
