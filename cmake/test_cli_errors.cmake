@@ -21,6 +21,10 @@ file(WRITE "${WORK}/huge_span.xyz" "${points}")
 # counts that announce more than the file holds: CGAL's readers sized their
 # arrays from them (16 GB and minutes, or the machine's memory, before failing)
 file(WRITE "${WORK}/lying_face.off" "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n")
+# a face of -1 or 1e30 vertices, an index of 3.4e38 (CGAL's OFF reader converts them unchecked: undefined; 1e30 read as a smaller mesh)
+file(WRITE "${WORK}/negative_face.off" "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n-1 0 1 3\n")
+file(WRITE "${WORK}/overflowing_index.off" "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3.4e38\n")
+file(WRITE "${WORK}/overflowing_face.off" "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n1e30 0 1 3\n")
 file(WRITE "${WORK}/lying_header.off" "OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 file(WRITE "${WORK}/lying_face.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
      "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
@@ -32,7 +36,7 @@ file(WRITE "${WORK}/bad_index.ply" "ply\nformat ascii 1.0\nelement vertex 3\npro
 # a PLY property before any element (CGAL's header parser followed it: a crash)
 file(WRITE "${WORK}/no_element.ply" "ply\nformat ascii 1.0\nproperty float x\nend_header\n0\n")
 foreach(case missing.off empty.off garbage.off no_faces.off nan.off tiny.off huge.off huge_span.xyz lying_face.off
-             lying_header.off lying_face.ply bad_index.ply no_element.ply)
+             lying_header.off negative_face.off overflowing_face.off overflowing_index.off lying_face.ply bad_index.ply no_element.ply)
   execute_process(COMMAND "${PROGRAM}" "${WORK}/${case}" --json "${WORK}/${case}.json" --quiet
                   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   string(STRIP "${err}" err)

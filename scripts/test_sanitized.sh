@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the core's tests and the fuzz replay with AddressSanitizer and
-# UndefinedBehaviorSanitizer (-O1, in build-sanitize/) and runs them: any
+# UndefinedBehaviorSanitizer, float-cast-overflow included (GCC leaves it
+# out of `undefined`; Clang's has it) (-O1, in build-sanitize/) and runs them: any
 # report aborts the program, which fails its test. The fuzz replay runs the
 # command-line program's input path (read_input.h: every reader, the checks,
 # the normal estimation) and every stage of the pipeline (detection, orbits,
@@ -20,7 +21,7 @@ if [ "$step" != run ]; then
   # -O1 and line tables only: the reports need no more, and each program
   # compiles in about half the time of -O2 -g
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-        -DSYMMETRY_DETECTION_SANITIZE=address,undefined -DSYMMETRY_DETECTION_BUILD_BENCHMARKS=OFF >/dev/null
+        -DSYMMETRY_DETECTION_SANITIZE=address,undefined,float-cast-overflow -DSYMMETRY_DETECTION_BUILD_BENCHMARKS=OFF >/dev/null
   # one target that depends on both, so that they build in parallel
   cmake --build build-sanitize -j"${SANITIZE_JOBS:-2}" --target sanitized_checks
 fi

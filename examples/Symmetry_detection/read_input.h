@@ -194,6 +194,65 @@ inline void check_ply_header(const std::string& path)
   input_error(path + " has a PLY header without end_header");
 }
 
+// CGAL 5.5's OFF reader converts a face's vertex count and indices, read
+// as doubles, to std::size_t unchecked: a count of -1 or 1e30, an index of
+// 3.4e38, is undefined behaviour (UBSan's float-cast-overflow; a count of
+// 1e30 dropped the face and a vertex silently). An ASCII OFF file's counts are checked first, read line by
+// line as CGAL's reader reads them (comments and blank lines skipped, one
+// vertex or face a line). Headers it does not know (binary, nOFF) are left
+// to the reader.
+inline void check_off_face_counts(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  std::istringstream fields;
+  auto next_line = [&] {
+    while(std::getline(in, line)) {
+      line = line.substr(0, line.find('#'));
+      if(line.find_first_not_of(" \t\r") != std::string::npos) {
+        fields.clear();
+        fields.str(line);
+        return true;
+      }
+    }
+    return false;
+  };
+  std::string word;
+  if(!next_line() || !(fields >> word))
+    return;
+  double vertices = 0, faces = 0;
+  if(word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) {
+    if(word.find('n') != std::string::npos) // nOFF: the dimension comes first
+      return;
+    if(!(fields >> vertices)) { // the counts on the next line, unless binary
+      fields.clear();
+      if((fields >> word && word == "BINARY") || !next_line() || !(fields >> vertices))
+        return;
+    }
+  } else { // no keyword: the counts come first
+    fields.clear();
+    fields.seekg(0);
+    if(!(fields >> vertices))
+      return;
+  }
+  if(!(fields >> faces) || !(vertices >= 0 && vertices < 1e12 && faces >= 0 && faces < 1e12))
+    return; // the reader (and its allocation cap) says why
+  for(double v = 0; v < vertices; ++v)
+    if(!next_line())
+      return;
+  std::vector<double> entries;
+  for(double f = 0; f < faces && next_line(); ++f) {
+    entries.clear();
+    for(double x; fields >> x;)
+      entries.push_back(x);
+    if(!entries.empty() && !(entries[0] >= 0 && entries[0] <= 1e9))
+      input_error(path + " has a face of " + std::to_string(entries[0]) + " vertices");
+    for(std::size_t k = 1; k < entries.size() && double(k) <= entries[0]; ++k)
+      if(!(entries[k] >= 0 && entries[k] <= 1e18))
+        input_error(path + " has a face with vertex " + std::to_string(entries[k]));
+  }
+}
+
 // CGAL 5.5's readers of a Surface_mesh do not all check a face's vertex
 // indices (a PLY face with 2147483647, an OBJ face with -0 crashed them):
 // they are checked on the file read as a polygon soup first, which stores
@@ -216,6 +275,8 @@ inline void read_file(const std::string& path, Mesh& mesh, Point_set& points, bo
   const std::string ext = extension(path);
   if(ext == "ply")
     check_ply_header(path);
+  if(ext == "off")
+    check_off_face_counts(path);
   check_face_indices(path);
   if(ext == "xyz" || ext == "pwn") {
     points = read_points(path, quiet);
