@@ -197,11 +197,13 @@ inline void check_ply_header(const std::string& path)
 // CGAL 5.5's OFF reader converts a face's vertex count and indices, read
 // as doubles, to std::size_t unchecked: a count of -1 or 1e30, an index of
 // 3.4e38, is undefined behaviour (UBSan's float-cast-overflow; a count of
-// 1e30 dropped the face and a vertex silently). An ASCII OFF file's counts are checked first, read line by
-// line as CGAL's reader reads them (comments and blank lines skipped, one
-// vertex or face a line). Headers it does not know (binary, nOFF) are left
-// to the reader.
-inline void check_off_face_counts(const std::string& path)
+// 1e30 dropped the face and a vertex silently). An ASCII OFF file's faces
+// are checked first, read line by line as CGAL's reader reads them
+// (comments and blank lines skipped, one vertex or face a line): a count
+// in [0, 1e9], indices below the number of vertices. Returns whether it
+// could tell (not for headers it does not know: binary, nOFF), in which
+// case check_face_indices() need not read the file once more.
+inline bool check_off_faces(const std::string& path)
 {
   std::ifstream in(path);
   std::string line;
@@ -219,27 +221,27 @@ inline void check_off_face_counts(const std::string& path)
   };
   std::string word;
   if(!next_line() || !(fields >> word))
-    return;
+    return false;
   double vertices = 0, faces = 0;
   if(word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) {
     if(word.find('n') != std::string::npos) // nOFF: the dimension comes first
-      return;
+      return false;
     if(!(fields >> vertices)) { // the counts on the next line, unless binary
       fields.clear();
       if((fields >> word && word == "BINARY") || !next_line() || !(fields >> vertices))
-        return;
+        return false;
     }
   } else { // no keyword: the counts come first
     fields.clear();
     fields.seekg(0);
     if(!(fields >> vertices))
-      return;
+      return false;
   }
   if(!(fields >> faces) || !(vertices >= 0 && vertices < 1e12 && faces >= 0 && faces < 1e12))
-    return; // the reader (and its allocation cap) says why
+    return false; // the reader (and its allocation cap) says why
   for(double v = 0; v < vertices; ++v)
     if(!next_line())
-      return;
+      return false;
   std::vector<double> entries;
   for(double f = 0; f < faces && next_line(); ++f) {
     entries.clear();
@@ -248,9 +250,11 @@ inline void check_off_face_counts(const std::string& path)
     if(!entries.empty() && !(entries[0] >= 0 && entries[0] <= 1e9))
       input_error(path + " has a face of " + std::to_string(entries[0]) + " vertices");
     for(std::size_t k = 1; k < entries.size() && double(k) <= entries[0]; ++k)
-      if(!(entries[k] >= 0 && entries[k] <= 1e18))
-        input_error(path + " has a face with vertex " + std::to_string(entries[k]));
+      if(!(entries[k] >= 0 && entries[k] < vertices))
+        input_error(path + " has a face with vertex " + std::to_string(entries[k]) + " of " +
+                    std::to_string(static_cast<std::size_t>(vertices)));
   }
+  return true;
 }
 
 // CGAL 5.5's readers of a Surface_mesh do not all check a face's vertex
@@ -275,9 +279,8 @@ inline void read_file(const std::string& path, Mesh& mesh, Point_set& points, bo
   const std::string ext = extension(path);
   if(ext == "ply")
     check_ply_header(path);
-  if(ext == "off")
-    check_off_face_counts(path);
-  check_face_indices(path);
+  if(!(ext == "off" && check_off_faces(path)))
+    check_face_indices(path);
   if(ext == "xyz" || ext == "pwn") {
     points = read_points(path, quiet);
     return;
