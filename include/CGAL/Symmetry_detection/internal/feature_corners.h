@@ -45,23 +45,36 @@ public:
     find_sharp_edges();
   }
 
+  // Two passes over the corners, so that memory stays bounded where they
+  // are many (a soup of a million triangles has three million): the first
+  // counts each corner's samples, the second keeps the strided ones.
   std::vector<Sample> samples(std::size_t max_samples) const
   {
-    std::vector<Sample> all;
-    if(m_sharp.empty())
-      return all;
-    const std::vector<std::size_t>& id = m_positions.id;
-    std::vector<bool> done(m_positions.size(), false);
-    for(std::size_t i = 0; i < id.size(); ++i)
-      if(!done[id[i]]) {
-        done[id[i]] = true;
-        add_corner(id[i], i / 3, all);
+    std::vector<Sample> kept, scratch;
+    if(m_sharp.empty() || max_samples == 0)
+      return kept;
+    std::vector<std::size_t> counts; // per visited position, in visiting order
+    std::size_t total = 0;
+    for_each_position([&](std::size_t v, std::size_t triangle) {
+      scratch.clear();
+      add_corner(v, triangle, scratch);
+      counts.push_back(scratch.size());
+      total += scratch.size();
+    });
+    // the samples of ranks i * total / max_samples (all of them if fewer)
+    const std::size_t n = (std::min)(total, max_samples);
+    std::size_t next = 0, first = 0, k = 0;
+    for_each_position([&](std::size_t v, std::size_t triangle) {
+      const std::size_t count = counts[k++];
+      const std::size_t rank = next * total / n;
+      if(next < n && rank < first + count) {
+        scratch.clear();
+        add_corner(v, triangle, scratch);
+        for(; next < n && next * total / n < first + count; ++next)
+          kept.push_back(scratch[next * total / n - first]);
       }
-    if(all.size() <= max_samples)
-      return all;
-    std::vector<Sample> kept;
-    for(std::size_t i = 0; i < max_samples; ++i)
-      kept.push_back(all[i * all.size() / max_samples]);
+      first += count;
+    });
     return kept;
   }
 
@@ -70,6 +83,20 @@ private:
 
   const Eigen::Vector3d& corner(std::size_t i) const { return m_triangles[i / 3][i % 3]; }
   const Eigen::Vector3d& position(std::size_t v) const { return corner(m_positions.first(v)); }
+
+  // calls f(position id, its first triangle) once per position, in the
+  // order of the triangles' corners
+  template <class F>
+  void for_each_position(const F& f) const
+  {
+    const std::vector<std::size_t>& id = m_positions.id;
+    std::vector<bool> done(m_positions.size(), false);
+    for(std::size_t i = 0; i < id.size(); ++i)
+      if(!done[id[i]]) {
+        done[id[i]] = true;
+        f(id[i], i / 3);
+      }
+  }
 
   // sharp edges, both ways, sorted by their first end; each edge is met
   // from its first triangle, its others found among the triangles at the
