@@ -407,20 +407,22 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   });
   if(progress.cancelled())
     return cloud; // no votes
-  // the slots' votes in slot order, copied in parallel (tens of megabytes)
-  std::vector<std::size_t> offset(n_sources + 1, 0);
+  // the slots' votes in slot order, each slot freed once appended: the
+  // reserved block is touched only as it is written, so the peak is about
+  // the votes once, not twice (on a continuum, 3 million votes of 208 bytes:
+  // CGAL's cylinder.off peaked at 1.2 GB)
+  std::size_t total = 0;
   for(std::size_t slot = 0; slot < n_sources; ++slot) {
-    offset[slot + 1] = offset[slot] + found[slot].size();
+    total += found[slot].size();
     cloud.pairs_tested += counts[slot].tested;
     cloud.rejected_signature += counts[slot].signature;
     cloud.rejected_alignment += counts[slot].alignment;
   }
-  cloud.transformations.resize(offset.back());
-  CGAL::for_each<ConcurrencyTag>(source_slots, [&](std::size_t slot) {
-    std::copy(found[slot].begin(), found[slot].end(), cloud.transformations.begin() + offset[slot]);
-    std::vector<Transformation>().swap(found[slot]); // frees each slot once copied
-    return true;
-  });
+  cloud.transformations.reserve(total);
+  for(std::vector<Transformation>& votes : found) {
+    cloud.transformations.insert(cloud.transformations.end(), votes.begin(), votes.end());
+    std::vector<Transformation>().swap(votes);
+  }
   progress.report(1.);
   return cloud;
 }
