@@ -504,9 +504,17 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
       climb_ids.push_back(ids[k]);
     const internal::Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma(), ball_cap);
 
-    // the vote y or -y, whichever is nearer to x, and its distance
+    // the vote y or -y, whichever is nearer to x, and its distance. An
+    // orientation that the metric's lower bound (the index's key distance)
+    // puts beyond the kernel's reach, with a margin for rounding, is not
+    // measured: its distance would not count. The index returns a vote when
+    // either orientation is within reach, so this spares about half the
+    // distances (three quarters of the climbs' time on CGAL's joint.off).
+    const double beyond = reach2 * (1. + 1e-9);
     auto oriented = [&](const Log& x, const Log& y, double& d) {
-      const double dp = metric.distance(x, y), dm = metric.distance(x, Log(-y));
+      const double far = std::numeric_limits<double>::infinity();
+      const double dp = metric.lower_bound(Log(x - y)) > beyond ? far : metric.distance(x, y);
+      const double dm = metric.lower_bound(Log(x + y)) > beyond ? far : metric.distance(x, Log(-y));
       d = (std::min)(dp, dm);
       return dp <= dm ? y : Log(-y);
     };
