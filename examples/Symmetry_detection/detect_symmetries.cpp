@@ -172,12 +172,12 @@ Mesh default_scene()
     auto face = [&](Mesh::Vertex_index a, Mesh::Vertex_index b, Mesh::Vertex_index c) {
       flip ? scene.add_face(a, c, b) : scene.add_face(a, b, c);
     };
-    const Mesh::Vertex_index south = place(Eigen::Vector3d(ball_point(0, -M_PI / 2)));
+    const Mesh::Vertex_index south = place(Eigen::Vector3d(ball_point(0, -CGAL_PI / 2)));
     std::vector<Mesh::Vertex_index> ring;
     for(int j = 1; j < nv; ++j)
       for(int i = 0; i < nu; ++i)
-        ring.push_back(place(ball_point(2 * M_PI * i / nu, -M_PI / 2 + M_PI * j / nv)));
-    const Mesh::Vertex_index north = place(Eigen::Vector3d(ball_point(0, M_PI / 2)));
+        ring.push_back(place(ball_point(2 * CGAL_PI * i / nu, -CGAL_PI / 2 + CGAL_PI * j / nv)));
+    const Mesh::Vertex_index north = place(Eigen::Vector3d(ball_point(0, CGAL_PI / 2)));
     auto at = [&](int j, int i) { return ring[(j - 1) * nu + (i % nu)]; };
     for(int i = 0; i < nu; ++i) {
       face(south, at(1, i + 1), at(1, i));
@@ -335,7 +335,7 @@ int main(int argc, char** argv)
       else if(s.has_axis)
         std::snprintf(geometry, sizeof geometry, "axis d=(%.3f %.3f %.3f) through (%.3g %.3g %.3g), %.1f deg",
                       s.axis_direction.x(), s.axis_direction.y(), s.axis_direction.z(), s.axis_point.x(),
-                      s.axis_point.y(), s.axis_point.z(), s.angle * 180 / M_PI);
+                      s.axis_point.y(), s.axis_point.z(), s.angle * 180 / CGAL_PI);
       else
         std::snprintf(geometry, sizeof geometry, "vector (%.3g %.3g %.3g)", s.vector.x(), s.vector.y(), s.vector.z());
       std::printf("%3zu  %-16s %6s %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind).c_str(),
@@ -352,7 +352,7 @@ int main(int argc, char** argv)
         if(o.kind == SD::Orbit_kind::rotational || o.kind == SD::Orbit_kind::helical)
           std::snprintf(geometry, sizeof geometry, "axis d=(%.3f %.3f %.3f) through (%.3g %.3g %.3g), %s%.2f deg",
                         o.axis_direction.x(), o.axis_direction.y(), o.axis_direction.z(), o.axis_point.x(),
-                        o.axis_point.y(), o.axis_point.z(), o.continuous ? "continuous, " : "", o.angle * 180 / M_PI);
+                        o.axis_point.y(), o.axis_point.z(), o.continuous ? "continuous, " : "", o.angle * 180 / CGAL_PI);
         else
           std::snprintf(geometry, sizeof geometry, "step (%.3g %.3g %.3g)%s", o.step.x(), o.step.y(), o.step.z(),
                         o.dimension > 1 ? " and more" : "");
@@ -423,7 +423,7 @@ int main(int argc, char** argv)
         << num(s.area_rel) << "}, \"composed\": " << (s.composed ? "true" : "false");
       if(s.has_axis)
         j << ", \"axis\": {\"point\": " << vec(s.axis_point) << ", \"direction\": " << vec(s.axis_direction)
-          << ", \"angle_deg\": " << num(s.angle * 180 / M_PI) << "}";
+          << ", \"angle_deg\": " << num(s.angle * 180 / CGAL_PI) << "}";
       if(s.has_plane)
         j << ", \"plane\": {\"point\": " << vec(s.plane_point) << ", \"normal\": " << vec(s.plane_normal) << "}";
       if(s.kind == SD::Symmetry_kind::translation || s.kind == SD::Symmetry_kind::screw ||
@@ -449,7 +449,7 @@ int main(int argc, char** argv)
           j << (c ? ", " : "") << o.coefficients[m][c];
         j << "]";
       }
-      j << "], \"votes\": " << o.votes << ", \"angle_deg\": " << num(o.angle * 180 / M_PI);
+      j << "], \"votes\": " << o.votes << ", \"angle_deg\": " << num(o.angle * 180 / CGAL_PI);
       if(o.kind == SD::Orbit_kind::rotational || o.kind == SD::Orbit_kind::helical)
         j << ", \"axis\": {\"point\": " << vec(o.axis_point) << ", \"direction\": " << vec(o.axis_direction) << "}";
       j << ", \"step\": " << vec(o.step) << "}";

@@ -29,7 +29,7 @@ int main()
   // G: rotation by 2 pi / 8 about the axis through c = (1, 2, 0) along z.
   const int n = 8;
   const Eigen::Vector3d c(1, 2, 0);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(2 * M_PI / n, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(2 * CGAL_PI / n, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Eigen::Matrix4d G = Eigen::Matrix4d::Identity();
   G.topLeftCorner<3, 3>() = R;
   G.topRightCorner<3, 1>() = c - R * c;

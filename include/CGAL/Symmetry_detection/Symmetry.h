@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_SYMMETRY_H
 
 #include <CGAL/Symmetry_detection/internal/lie_algebra.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
@@ -130,7 +131,7 @@ inline void classify(Symmetry& s, double length)
     return;
   }
   const Vector3 m = omega / psi;
-  if(M_PI - psi < small_angle) { // a reflection through the plane orthogonal to m
+  if(CGAL_PI - psi < small_angle) { // a reflection through the plane orthogonal to m
     const double bn = b.dot(m);
     const Vector3 tangential = b - bn * m;
     s.plane_normal = m;
@@ -142,7 +143,7 @@ inline void classify(Symmetry& s, double length)
     return;
   }
   s.axis_direction = m;
-  s.angle = M_PI - psi;
+  s.angle = CGAL_PI - psi;
   s.axis_point = fixed_point(Matrix3::Identity() - L, b);
   s.has_axis = true;
   s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::rotoreflection;

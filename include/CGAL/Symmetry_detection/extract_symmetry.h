@@ -496,7 +496,7 @@ public:
           if(id != i && j < k)
             m_neighbors[i * k + j++] = id;
         }
-        m_areas[i] = M_PI * r2 / n;
+        m_areas[i] = CGAL_PI * r2 / n;
         return true;
       });
     for(double a : m_areas)

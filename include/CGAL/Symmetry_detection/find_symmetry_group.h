@@ -356,7 +356,7 @@ std::optional<Eigen::Vector3d> continuous_axis(const Group_context<Surface>& con
       principal = &a;
   if(!principal)
     return std::nullopt;
-  const double angle = 2 * M_PI * 0.381966 / principal->order; // golden section of the step
+  const double angle = 2 * CGAL_PI * 0.381966 / principal->order; // golden section of the step
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, principal->direction).toRotationMatrix();
   if(!context.holds(about_point(R, c)))
     return std::nullopt;
@@ -378,7 +378,7 @@ std::vector<Eigen::Matrix3d> with_elements_across(const Group_context<Surface>& 
 {
   const Eigen::Vector3d across = axis.unitOrthogonal();
   const Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity() - 2 * across * across.transpose();
-  const Eigen::Matrix3d half_turn = Eigen::AngleAxisd(M_PI, across).toRotationMatrix();
+  const Eigen::Matrix3d half_turn = Eigen::AngleAxisd(CGAL_PI, across).toRotationMatrix();
   const Eigen::Matrix3d mirror_across = Eigen::Matrix3d::Identity() - 2 * axis * axis.transpose();
   for(const Eigen::Matrix3d& Q : {mirror, half_turn, mirror_across})
     if(context.holds(about_point(Q, c)))
@@ -399,9 +399,9 @@ void search_circle(const Group_context<Surface>& context, const Eigen::Vector3d&
                    const Eigen::Vector3d& b, std::vector<Eigen::Matrix3d>& offered)
 {
   const int steps = 1800, verified = 16;
-  auto direction = [&](double k) { return Eigen::Vector3d(std::cos(k * M_PI / steps) * a + std::sin(k * M_PI / steps) * b); };
+  auto direction = [&](double k) { return Eigen::Vector3d(std::cos(k * CGAL_PI / steps) * a + std::sin(k * CGAL_PI / steps) * b); };
   auto mirror = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::Matrix3d::Identity() - 2 * n * n.transpose()); };
-  auto half_turn = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, n).toRotationMatrix()); };
+  auto half_turn = [](const Eigen::Vector3d& n) { return Eigen::Matrix3d(Eigen::AngleAxisd(CGAL_PI, n).toRotationMatrix()); };
   for(int type = 0; type < 2; ++type) {
     auto isometry = [&](double k) { return type == 0 ? mirror(direction(k)) : half_turn(direction(k)); };
     std::vector<signed char> maps(steps, -1); // -1: not tested yet
@@ -478,10 +478,10 @@ std::vector<Eigen::Matrix3d> principal_candidates(const Group_context<Surface>& 
       continue;
     const Eigen::Vector3d d = eigen.eigenvectors().col(k);
     offered.push_back(Eigen::Matrix3d::Identity() - 2 * d * d.transpose());
-    offered.push_back(Eigen::AngleAxisd(M_PI, d).toRotationMatrix());
+    offered.push_back(Eigen::AngleAxisd(CGAL_PI, d).toRotationMatrix());
     if(std::abs(l[a] - l[b]) < equal) {
       for(int n = 3; n <= 12; ++n)
-        offered.push_back(Eigen::AngleAxisd(2 * M_PI / n, d).toRotationMatrix());
+        offered.push_back(Eigen::AngleAxisd(2 * CGAL_PI / n, d).toRotationMatrix());
       search_circle(context, c, eigen.eigenvectors().col(a), eigen.eigenvectors().col(b), offered);
     }
   }

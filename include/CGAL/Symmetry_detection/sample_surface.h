@@ -424,7 +424,7 @@ Sample_set sample_surface(const PointRange& points,
       double r2 = 0;
       for(const auto& neighbor : search)
         r2 = (std::max)(r2, neighbor.second);
-      area[i] = M_PI * r2 / k_area;
+      area[i] = CGAL_PI * r2 / k_area;
       return true;
     });
   }

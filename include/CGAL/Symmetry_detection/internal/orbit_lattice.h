@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/Orbit.h>
 #include <CGAL/Symmetry_detection/Symmetry.h>
 #include <CGAL/Symmetry_detection/internal/lie_algebra.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 #include <Eigen/Dense>
@@ -153,7 +154,7 @@ private:
       // helical when the line's translation along the axis, over its smallest
       // member's angle, is over 3% of the scale (a rotation refined on a
       // coarse mesh may slide by less and be classified a screw)
-      double smallest = M_PI;
+      double smallest = CGAL_PI;
       for(std::size_t k = 0; k < members.size(); ++k)
         smallest = (std::min)(smallest, m_logs[members[k]].head<3>().norm());
       const double turn = e.head<3>().norm();
@@ -182,7 +183,7 @@ private:
       int order = 0;
       std::vector<int> multiple(members.size(), 0);
       for(int n = 2; n <= 90 && order == 0; ++n) {
-        const double step = 2. * M_PI / n, tolerance = (std::min)(1.5 * M_PI / 180., 0.15 * step);
+        const double step = 2. * CGAL_PI / n, tolerance = (std::min)(1.5 * CGAL_PI / 180., 0.15 * step);
         double explained = 0;
         std::set<int> distinct;
         for(std::size_t k = 0; k < members.size(); ++k) {
@@ -216,7 +217,7 @@ private:
       const Vector3 w = g.head<3>().normalized();
       g.segment<3>(3) -= w.dot(g.segment<3>(3)) * w;
       g[6] = 0;
-      g *= (discrete ? 2. * M_PI / order : 1.) / g.head<3>().norm();
+      g *= (discrete ? 2. * CGAL_PI / order : 1.) / g.head<3>().norm();
       orbit.continuous = !discrete;
       orbit.order = discrete ? order : 0;
       for(std::size_t k = 0; k < members.size(); ++k) {

@@ -7,6 +7,8 @@
 // Finite groups of orthogonal 3x3 matrices (point groups): closure under
 // products, rotation axes, and the Schoenflies name.
 
+#include <CGAL/number_type_config.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -48,8 +50,8 @@ inline Eigen::Matrix3d snap_angle(const Eigen::Matrix3d& Q)
   const Eigen::AngleAxisd rotation(Eigen::Matrix3d(proper ? Q : Eigen::Matrix3d(-Q)));
   const double angle = rotation.angle();
   for(int n = 1; n <= 60; ++n) {
-    const double k = std::round(angle * n / (2 * M_PI));
-    const double snapped = 2 * M_PI * k / n;
+    const double k = std::round(angle * n / (2 * CGAL_PI));
+    const double snapped = 2 * CGAL_PI * k / n;
     if(std::abs(angle - snapped) < 0.01) {
       const Eigen::Matrix3d R = Eigen::AngleAxisd(snapped, rotation.axis()).toRotationMatrix();
       return proper ? R : Eigen::Matrix3d(-R);
@@ -131,7 +133,7 @@ inline std::vector<Rotation_axis> rotation_axes(const std::vector<Eigen::Matrix3
       d = -d;
     bool known = false;
     for(Rotation_axis& a : axes)
-      if(a.direction.dot(d) > std::cos(3 * M_PI / 180)) {
+      if(a.direction.dot(d) > std::cos(3 * CGAL_PI / 180)) {
         ++a.order;
         known = true;
         break;
@@ -177,7 +179,7 @@ inline std::string continuous_group_name(const std::vector<Eigen::Matrix3d>& ele
       h = true;
     const bool proper = Q.determinant() > 0;
     const Eigen::AngleAxisd r(Eigen::Matrix3d(proper ? Q : Eigen::Matrix3d(-Q)));
-    if(std::abs(r.angle() - M_PI) > 0.05)
+    if(std::abs(r.angle() - CGAL_PI) > 0.05)
       continue; // reflections are -R(pi), 2-fold rotations R(pi)
     const bool along = std::abs(r.axis().dot(axis)) > 0.99, orthogonal = std::abs(r.axis().dot(axis)) < 0.05;
     if(!proper) {
