@@ -131,6 +131,325 @@ inline bool corners_agree(const Sample::Corner& a, const Sample::Corner& b)
          std::abs(a.cone_angle - b.cone_angle) <= 0.15;
 }
 
+// The reflection of the mirrored copy (Transformation_cloud::mirror): through
+// the centroid, normal to the least principal axis of the surface, so that it
+// is attached to the shape and moving the input conjugates the mirrored
+// votes too (a plane fixed in space would not)
+inline Eigen::Matrix4d shape_mirror(const Sample_set& samples)
+{
+  const Eigen::Vector3d c = samples.centroid;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& p : samples.support)
+    covariance += (p - c) * (p - c).transpose();
+  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+  Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
+  mirror.topLeftCorner<3, 3>() -= 2. * axis * axis.transpose();
+  mirror.topRightCorner<3, 1>() = 2. * axis * axis.dot(c);
+  return mirror;
+}
+
+// The support in normalised coordinates, and what the patch test asks of it.
+// Each sample's patch: 12 of its 256 nearest support points (radius about 9
+// support spacings), spread over the distances and farthest first. A small
+// patch would not discriminate: surfaces with the same curvatures agree to
+// second order, so the patch must reach the size of the features; and a
+// wrong alignment fails fastest at the far points, which the early exit uses.
+// Under noise, a well-aligned patch point is off the noisy surface by about
+// the noise of both: the accepted distance grows with it.
+class Pairing_support
+{
+public:
+  template <class ConcurrencyTag>
+  Pairing_support(const Sample_set& samples, double alignment_tolerance, ConcurrencyTag)
+  {
+    const double scale = samples.scale;
+    const Eigen::Vector3d c = samples.centroid;
+    std::vector<Eigen::Vector3d> normalised;
+    std::vector<Pairing_kernel::Point_3> points;
+    normalised.reserve(samples.support.size());
+    points.reserve(samples.support.size());
+    for(const Eigen::Vector3d& p : samples.support) {
+      normalised.push_back((p - c) / scale);
+      points.push_back(to_point(normalised.back()));
+    }
+    m_tree.insert(points.begin(), points.end());
+    m_tree.build();
+    const double normalised_area = samples.area / (scale * scale);
+    const double noise = samples.noise.level / scale;
+    const double spacing = std::sqrt(normalised_area / static_cast<double>(points.size()) + 4. * noise * noise);
+    m_accepted = alignment_tolerance * spacing;
+    // The patch test's nearest support points come from a grid of cells of 4
+    // accepted distances where a mapped point is near the surface (the same
+    // distances as the tree's). Cells of 1, 2, 4, 8 distances: pairing on
+    // refined_elephant.off in 3.38, 3.20, 2.30, 2.26 s (tree alone: 3.27 s);
+    // 8 doubles it on blade.off, whose flat parts fill the cells.
+    m_grid = Point_grid(normalised, 4. * alignment_tolerance * spacing);
+    add_patches<ConcurrencyTag>(samples.samples, c, scale, points.size());
+  }
+
+  // the accepted mean distance of a mapped patch (normalised units)
+  double accepted_distance() const { return m_accepted; }
+  const std::vector<Eigen::Vector3d>& patch(std::size_t i) const { return m_patches[i]; }
+  // whether A (normalised) maps the patch of sample i onto the support
+  bool aligns(std::size_t i, const Eigen::Matrix4d& A) const
+  {
+    return patch_error(m_patches[i], A, m_grid, m_tree, m_accepted) <= m_accepted;
+  }
+
+private:
+  template <class ConcurrencyTag>
+  void add_patches(const std::vector<Sample>& P, const Eigen::Vector3d& c, double scale, std::size_t support_size)
+  {
+    const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support_size));
+    m_patches.resize(P.size());
+    std::vector<std::size_t> all_samples(P.size());
+    std::iota(all_samples.begin(), all_samples.end(), std::size_t(0));
+    CGAL::for_each<ConcurrencyTag>(all_samples, [&](std::size_t i) {
+      const Eigen::Vector3d p = (P[i].point - c) / scale;
+      Pairing_search search(m_tree, to_point(p), patch_neighbors);
+      std::vector<Eigen::Vector3d> near;
+      for(const auto& neighbor : search)
+        near.emplace_back(neighbor.first.x(), neighbor.first.y(), neighbor.first.z());
+      for(std::size_t k = near.size(); k >= 1 && m_patches[i].size() < patch_size;
+          k -= (std::max<std::size_t>)(1, near.size() / patch_size))
+        m_patches[i].push_back(near[k - 1]);
+      return true;
+    });
+  }
+
+  Pairing_search::Tree m_tree;
+  Point_grid m_grid;
+  double m_accepted = 0;
+  std::vector<std::vector<Eigen::Vector3d> > m_patches;
+};
+
+// P': a seeded partial Fisher-Yates shuffle draws a fifth of the n - corners
+// surface samples (in index order); corner samples are few and exact: every
+// one (the last `corners` of the n) is a source.
+inline std::vector<std::size_t> pairing_sources(std::size_t n, std::size_t corners, unsigned int seed)
+{
+  const std::size_t n_surface = n - corners;
+  Random_generator rng(seed);
+  std::vector<std::size_t> order(n_surface);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  const std::size_t n_drawn = n_surface == 0 ? 0 : (std::max<std::size_t>)(1, n_surface / 5);
+  for(std::size_t k = 0; k < n_drawn; ++k)
+    std::swap(order[k], order[k + rng.index(n_surface - k)]);
+  std::vector<std::size_t> sources(order.begin(), order.begin() + n_drawn);
+  std::sort(sources.begin(), sources.end());
+  for(std::size_t i = n_surface; i < n; ++i)
+    sources.push_back(i);
+  return sources;
+}
+
+// What the pairs of one source sample counted (see Transformation_cloud)
+struct Pairing_counts
+{
+  std::size_t tested = 0, signature = 0, alignment = 0;
+};
+
+// The votes of one source sample against every target, direct then mirrored
+// (surface samples with surface samples, corners with corners), as
+// pair_samples() documents them, in target order.
+template <class LieAlgebraMap>
+class Source_pairing
+{
+public:
+  struct Tolerances
+  {
+    double curvature, curvature_noise;
+  };
+
+  Source_pairing(const Sample_set& samples, const Pairing_support& support, const Transformation_cloud& cloud,
+                 const LieAlgebraMap& lie, Tolerances tolerances, bool rigid_only, bool reflections)
+    : m_P(samples.samples), m_n_surface(samples.samples.size() - samples.corners), m_c(samples.centroid),
+      m_scale(samples.scale), m_support(support), m_lie(lie), m_tolerances(tolerances), m_rigid_only(rigid_only),
+      m_reflections(reflections), m_M3(cloud.mirror.topLeftCorner<3, 3>()), m_normalization(cloud.normalization),
+      m_denormalization(cloud.normalization.inverse()),
+      m_mirror_normalised(cloud.normalization * cloud.mirror * m_denormalization)
+  {}
+
+  void operator()(std::size_t i, std::vector<Transformation>& found, Pairing_counts& counts) const
+  {
+    const Source a(m_P[i], i, *this);
+    const std::size_t j_begin = a.s.is_corner() ? m_n_surface : 0, j_end = a.s.is_corner() ? m_P.size() : m_n_surface;
+    for(int pass = 0; pass < (m_reflections ? 2 : 1); ++pass) {
+      const bool mirrored = pass == 1;
+      for(std::size_t j = j_begin; j < j_end; ++j) {
+        if(j == i && !mirrored)
+          continue;
+        double w;
+        if(!signatures_agree(a, m_P[j], w, counts))
+          continue;
+        const std::size_t first = found.size();
+        add_alignments(a, j, mirrored, w, found, counts);
+        if(found.size() == first + 2)
+          order_sign_choices(a, found[first], found[first + 1]);
+      }
+    }
+  }
+
+private:
+  // Frames in normalised coordinates; the mirrored frame negates d_min to stay direct.
+  Eigen::Matrix3d frame(const Sample& s, bool mirrored) const
+  {
+    Eigen::Matrix3d F;
+    if(mirrored)
+      F << m_M3 * s.d_max, -(m_M3 * s.d_min), m_M3 * s.normal;
+    else
+      F << s.d_max, s.d_min, s.normal;
+    return F;
+  }
+
+  // what a source's pairs share: its position and frame (normalised), its curvature
+  struct Source
+  {
+    Source(const Sample& sample, std::size_t index, const Source_pairing& pairing)
+      : s(sample), i(index), p((sample.point - pairing.m_c) / pairing.m_scale), frame(pairing.frame(sample, false)),
+        k(std::hypot(sample.k_max, sample.k_min) * pairing.m_scale)
+    {}
+    const Sample& s;
+    std::size_t i;
+    Eigen::Vector3d p;
+    Eigen::Matrix3d frame;
+    double k;
+  };
+
+  // Corners: the same signature. Surface samples: the same curvatures, up to
+  // the scale w of the transformation. The curvature ratio is a noisy scale
+  // estimate (about 10%), which would smear every rigid symmetry's votes
+  // along s: a pair whose curvatures agree at scale 1 votes as a rigid
+  // motion, the simpler model.
+  bool signatures_agree(const Source& source, const Sample& b, double& w, Pairing_counts& counts) const
+  {
+    const Sample& a = source.s;
+    w = 1.;
+    if(a.is_corner()) {
+      ++counts.tested;
+      if(!corners_agree(a.corner, b.corner)) {
+        ++counts.signature;
+        return false;
+      }
+      return true;
+    }
+    const double scale = m_scale, ka = source.k, kb = std::hypot(b.k_max, b.k_min) * scale;
+    auto agree = [&](double w) {
+      const double tolerance = m_tolerances.curvature * (std::max)(ka, w * kb) + m_tolerances.curvature_noise * (std::max)(1., w);
+      return std::abs(a.k_max * scale - w * b.k_max * scale) <= tolerance &&
+             std::abs(a.k_min * scale - w * b.k_min * scale) <= tolerance;
+    };
+    w = m_rigid_only || agree(1.) ? 1. : ka / kb;
+    counts.tested += 2;
+    if(!agree(w)) {
+      counts.signature += 2;
+      return false;
+    }
+    return true;
+  }
+
+  // The transformations of scale w aligning the frames of samples i and j
+  // (both sign choices of the principal directions, one for a corner, whose
+  // d_max is an edge) whose patch test passes, appended to `found`
+  void add_alignments(const Source& a, std::size_t j, bool mirrored, double w, std::vector<Transformation>& found,
+                      Pairing_counts& counts) const
+  {
+    const double translation_snap_angle = 0.3; // radians
+    const std::size_t i = a.i;
+    const Eigen::Vector3d& pa = a.p;
+    const Eigen::Matrix3d& Fa = a.frame;
+    Eigen::Vector3d pb = (m_P[j].point - m_c) / m_scale;
+    if(mirrored)
+      pb = (m_mirror_normalised * pb.homogeneous()).head<3>();
+    const Eigen::Matrix3d Fb = frame(m_P[j], mirrored);
+    for(int sign = 1; sign >= (a.s.is_corner() ? 1 : -1); sign -= 2) {
+      const Eigen::Matrix3d R = Fb * Eigen::Vector3d(sign, sign, 1).asDiagonal() * Fa.transpose();
+      Eigen::Matrix4d A = Eigen::Matrix4d::Identity(); // normalised, proper
+      A.topLeftCorner<3, 3>() = w * R;
+      A.topRightCorner<3, 1>() = pb - w * R * pa;
+      // the symmetry of the input itself (M A for a mirrored pair) must map
+      // the source patch onto the surface
+      Eigen::Matrix4d symmetry_normalised = mirrored ? Eigen::Matrix4d(m_mirror_normalised * A) : A;
+      if(!m_support.aligns(i, symmetry_normalised)) {
+        ++counts.alignment;
+        continue;
+      }
+      // Principal directions are noisy (often 0.1 rad), and the invariant
+      // metric ignores the translation of a small rotation across its
+      // axis: noisy votes of a translation would not cluster. A direct
+      // pair whose rotation is small votes as the pure translation when
+      // that aligns the patches too (the simpler model; a true rotation
+      // this small would tilt the far patch points off the surface).
+      if(!mirrored && w == 1. && R.trace() > 1. + 2. * std::cos(translation_snap_angle)) {
+        Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
+        shift.topRightCorner<3, 1>() = pb - pa;
+        if(m_support.aligns(i, shift)) {
+          A = shift;
+          symmetry_normalised = shift;
+        }
+      }
+      Transformation t;
+      t.log = m_lie.log(A);
+      t.matrix = m_denormalization * symmetry_normalised * m_normalization;
+      t.source = i;
+      t.target = j;
+      t.mirrored = mirrored;
+      found.push_back(t);
+    }
+  }
+
+  // Principal directions are defined up to a joint sign, so which sign
+  // choice comes first depends on the input's frame: the two candidates of
+  // a pair are put in decreasing trace of the symmetry's linear part, which
+  // conjugation does not change; for ties (e.g. the two reflections of a
+  // sample with itself), by how far they move the patch's far point.
+  void order_sign_choices(const Source& a, Transformation& t0, Transformation& t1) const
+  {
+    const std::vector<Eigen::Vector3d>& patch = m_support.patch(a.i);
+    const Eigen::Vector3d q = patch.empty() ? a.p : patch.front();
+    auto key = [&](const Transformation& t) {
+      const Eigen::Matrix4d normalised = m_normalization * t.matrix * m_denormalization;
+      return std::make_pair(t.matrix.topLeftCorner<3, 3>().trace(),
+                            ((normalised * q.homogeneous()).head<3>() - q).norm());
+    };
+    const auto k0 = key(t0), k1 = key(t1);
+    const bool tie = std::abs(k0.first - k1.first) <= 1e-9;
+    if(tie ? k0.second < k1.second : k0.first < k1.first)
+      std::swap(t0, t1);
+  }
+
+  const std::vector<Sample>& m_P;
+  const std::size_t m_n_surface;
+  const Eigen::Vector3d m_c;
+  const double m_scale;
+  const Pairing_support& m_support;
+  const LieAlgebraMap& m_lie;
+  const Tolerances m_tolerances;
+  const bool m_rigid_only, m_reflections;
+  const Eigen::Matrix3d m_M3;
+  const Eigen::Matrix4d m_normalization, m_denormalization, m_mirror_normalised;
+};
+
+// The votes of each source, in source order, into `cloud` (each source's
+// freed once appended: the reserved block is touched only as it is
+// written, so the peak is about the votes once, not twice: on a continuum,
+// 3 million votes of 208 bytes, CGAL's cylinder.off peaked at 1.2 GB)
+inline void gather_votes(std::vector<std::vector<Transformation> >& found, const std::vector<Pairing_counts>& counts,
+                         Transformation_cloud& cloud)
+{
+  std::size_t total = 0;
+  for(std::size_t slot = 0; slot < found.size(); ++slot) {
+    total += found[slot].size();
+    cloud.pairs_tested += counts[slot].tested;
+    cloud.rejected_signature += counts[slot].signature;
+    cloud.rejected_alignment += counts[slot].alignment;
+  }
+  cloud.transformations.reserve(total);
+  for(std::vector<Transformation>& votes : found) {
+    cloud.transformations.insert(cloud.transformations.end(), votes.begin(), votes.end());
+    std::vector<Transformation>().swap(votes);
+  }
+}
+
 } // namespace internal
 /// \endcond
 
@@ -204,225 +523,33 @@ Transformation_cloud pair_samples(const Sample_set& samples,
 
   internal::Progress progress = internal::Progress::of(np);
   Transformation_cloud cloud;
-  const double translation_snap_angle = 0.3; // radians
-  const std::vector<Sample>& P = samples.samples;
-  const std::size_t n = P.size();
-  const double scale = samples.scale;
-  const Eigen::Vector3d c = samples.centroid;
-  cloud.normalization.topLeftCorner<3, 3>() /= scale;
-  cloud.normalization.topRightCorner<3, 1>() = -c / scale;
-  // The mirror plane goes through the centroid, normal to the least principal
-  // axis of the surface: attached to the shape, so that moving the input
-  // conjugates the mirrored votes too (a plane fixed in space would not).
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for(const Eigen::Vector3d& p : samples.support)
-    covariance += (p - c) * (p - c).transpose();
-  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
-  cloud.mirror.topLeftCorner<3, 3>() -= 2. * axis * axis.transpose();
-  cloud.mirror.topRightCorner<3, 1>() = 2. * axis * axis.dot(c);
-  if(n < 2)
+  cloud.normalization.topLeftCorner<3, 3>() /= samples.scale;
+  cloud.normalization.topRightCorner<3, 1>() = -samples.centroid / samples.scale;
+  cloud.mirror = internal::shape_mirror(samples);
+  if(samples.samples.size() < 2)
     return cloud;
 
-  // The support, in normalised coordinates, and each sample's patch: 12 of
-  // its 256 nearest support points (radius about 9 support spacings), spread
-  // over the distances and farthest first. A small patch would not
-  // discriminate: surfaces with the same curvatures agree to second order, so
-  // the patch must reach the size of the features; and a wrong alignment
-  // fails fastest at the far points, which the early exit uses.
-  std::vector<Eigen::Vector3d> normalised_support;
-  std::vector<internal::Pairing_kernel::Point_3> support;
-  normalised_support.reserve(samples.support.size());
-  support.reserve(samples.support.size());
-  for(const Eigen::Vector3d& p : samples.support) {
-    normalised_support.push_back((p - c) / scale);
-    support.push_back(internal::to_point(normalised_support.back()));
-  }
-  internal::Pairing_search::Tree tree(support.begin(), support.end());
-  tree.build();
-  const double normalised_area = samples.area / (scale * scale);
-  // under noise, a well-aligned patch point is off the noisy surface by
-  // about the noise of both: the accepted distance grows with it
-  const double noise = samples.noise.level / scale;
-  const double spacing = std::sqrt(normalised_area / static_cast<double>(support.size()) + 4. * noise * noise);
+  const internal::Pairing_support support(samples, alignment_tolerance, ConcurrencyTag());
   // two estimates of a curvature may differ by their noise, whatever the curvature
-  const double curvature_noise = std::sqrt(2.) * samples.noise.curvature_error * scale;
-  // The patch test's nearest support points come from a grid of cells of 4
-  // accepted distances where a mapped point is near the surface (the same
-  // distances as the tree's). Cells of 1, 2, 4, 8 distances: pairing on
-  // refined_elephant.off in 3.38, 3.20, 2.30, 2.26 s (tree alone: 3.27 s);
-  // 8 doubles it on blade.off, whose flat parts fill the cells.
-  const internal::Point_grid grid(normalised_support, 4. * alignment_tolerance * spacing);
-  const unsigned int patch_neighbors = static_cast<unsigned int>((std::min<std::size_t>)(256, support.size()));
-  std::vector<std::vector<Eigen::Vector3d> > patches(n);
-  std::vector<std::size_t> all_samples(n);
-  std::iota(all_samples.begin(), all_samples.end(), std::size_t(0));
-  CGAL::for_each<ConcurrencyTag>(all_samples, [&](std::size_t i) {
-    const Eigen::Vector3d p = (P[i].point - c) / scale;
-    internal::Pairing_search search(tree, internal::to_point(p), patch_neighbors);
-    std::vector<Eigen::Vector3d> near;
-    for(const auto& neighbor : search)
-      near.emplace_back(neighbor.first.x(), neighbor.first.y(), neighbor.first.z());
-    for(std::size_t k = near.size(); k >= 1 && patches[i].size() < internal::patch_size;
-        k -= (std::max<std::size_t>)(1, near.size() / internal::patch_size))
-      patches[i].push_back(near[k - 1]);
-    return true;
-  });
-
-  // P', by a seeded partial Fisher-Yates shuffle of the surface samples;
-  // corner samples are few and exact: every one is a source.
-  const std::size_t n_surface = n - samples.corners;
-  internal::Random_generator rng(seed);
-  std::vector<std::size_t> order(n_surface);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  const std::size_t n_drawn = n_surface == 0 ? 0 : (std::max<std::size_t>)(1, n_surface / 5);
-  for(std::size_t k = 0; k < n_drawn; ++k)
-    std::swap(order[k], order[k + rng.index(n_surface - k)]);
-  std::vector<std::size_t> sources(order.begin(), order.begin() + n_drawn);
-  std::sort(sources.begin(), sources.end());
-  for(std::size_t i = n_surface; i < n; ++i)
-    sources.push_back(i);
-  const std::size_t n_sources = sources.size();
-
-  // Frames in normalised coordinates; the mirrored frame negates d_min to stay direct.
-  const Eigen::Matrix3d M3 = cloud.mirror.topLeftCorner<3, 3>();
-  auto frame = [&](const Sample& s, bool mirrored) {
-    Eigen::Matrix3d F;
-    if(mirrored)
-      F << M3 * s.d_max, -(M3 * s.d_min), M3 * s.normal;
-    else
-      F << s.d_max, s.d_min, s.normal;
-    return F;
-  };
-  const Eigen::Matrix4d denormalization = cloud.normalization.inverse();
-  const Eigen::Matrix4d mirror_normalised = cloud.normalization * cloud.mirror * denormalization;
-
-  struct Counts { std::size_t tested = 0, signature = 0, alignment = 0; };
-  std::vector<std::vector<Transformation> > found(n_sources);
-  std::vector<Counts> counts(n_sources);
-  std::vector<std::size_t> source_slots(n_sources);
+  const double curvature_noise = std::sqrt(2.) * samples.noise.curvature_error * samples.scale;
+  const internal::Source_pairing<LieAlgebraMap> pair_source(samples, support, cloud, lie, {curvature_tolerance, curvature_noise},
+                                                            rigid_only, reflections);
+  const std::vector<std::size_t> sources =
+      internal::pairing_sources(samples.samples.size(), samples.corners, seed);
+  std::vector<std::vector<Transformation> > found(sources.size());
+  std::vector<internal::Pairing_counts> counts(sources.size());
+  std::vector<std::size_t> source_slots(sources.size());
   std::iota(source_slots.begin(), source_slots.end(), std::size_t(0));
-  internal::Progress::Loop pairing(progress, 0.05, 0.95, n_sources);
+  internal::Progress::Loop pairing(progress, 0.05, 0.95, sources.size());
   CGAL::for_each<ConcurrencyTag>(source_slots, [&](std::size_t slot) {
     if(pairing.cancelled())
       return false;
-    const std::size_t i = sources[slot];
-    const Sample& a = P[i];
-    const Eigen::Vector3d pa = (a.point - c) / scale;
-    const Eigen::Matrix3d Fa = frame(a, false);
-    const double ka = std::hypot(a.k_max, a.k_min) * scale;
-    // surface samples pair with surface samples, corners with corners
-    const std::size_t j_begin = a.is_corner() ? n_surface : 0, j_end = a.is_corner() ? n : n_surface;
-    for(int pass = 0; pass < (reflections ? 2 : 1); ++pass) {
-      const bool mirrored = pass == 1;
-      for(std::size_t j = j_begin; j < j_end; ++j) {
-        if(j == i && !mirrored)
-          continue;
-        const Sample& b = P[j];
-        if(a.is_corner()) {
-          ++counts[slot].tested;
-          if(!internal::corners_agree(a.corner, b.corner)) {
-            ++counts[slot].signature;
-            continue;
-          }
-        }
-        // signature: same curvatures, up to the scale of the transformation.
-        // The curvature ratio is a noisy scale estimate (about 10%), which
-        // would smear every rigid symmetry's votes along s: a pair whose
-        // curvatures agree at scale 1 votes as a rigid motion, the simpler model.
-        const double kb = std::hypot(b.k_max, b.k_min) * scale;
-        auto agree = [&](double w) {
-          const double tolerance = curvature_tolerance * (std::max)(ka, w * kb) + curvature_noise * (std::max)(1., w);
-          return std::abs(a.k_max * scale - w * b.k_max * scale) <= tolerance &&
-                 std::abs(a.k_min * scale - w * b.k_min * scale) <= tolerance;
-        };
-        const double w = rigid_only || a.is_corner() || agree(1.) ? 1. : ka / kb;
-        if(!a.is_corner())
-          counts[slot].tested += 2;
-        if(!a.is_corner() && !agree(w)) {
-          counts[slot].signature += 2;
-          continue;
-        }
-        Eigen::Vector3d pb = (b.point - c) / scale;
-        if(mirrored)
-          pb = (mirror_normalised * pb.homogeneous()).head<3>();
-        const Eigen::Matrix3d Fb = frame(b, mirrored);
-        // principal directions are defined up to a joint sign, so which sign
-        // choice comes first depends on the input's frame: the kept candidates
-        // of a pair are emitted by decreasing trace of the symmetry's linear
-        // part, which conjugation does not change.
-        // (a corner's frame has no sign choice: its d_max is an edge)
-        const std::size_t first = found[slot].size();
-        for(int sign = 1; sign >= (a.is_corner() ? 1 : -1); sign -= 2) {
-          const Eigen::Matrix3d R = Fb * Eigen::Vector3d(sign, sign, 1).asDiagonal() * Fa.transpose();
-          Eigen::Matrix4d A = Eigen::Matrix4d::Identity(); // normalised, proper
-          A.topLeftCorner<3, 3>() = w * R;
-          A.topRightCorner<3, 1>() = pb - w * R * pa;
-          // the symmetry of the input itself (M A for a mirrored pair) must map
-          // the source patch onto the surface
-          Eigen::Matrix4d symmetry_normalised = mirrored ? Eigen::Matrix4d(mirror_normalised * A) : A;
-          const double error = internal::patch_error(patches[i], symmetry_normalised, grid, tree, alignment_tolerance * spacing);
-          if(!(error <= alignment_tolerance * spacing)) {
-            ++counts[slot].alignment;
-            continue;
-          }
-          // Principal directions are noisy (often 0.1 rad), and the invariant
-          // metric ignores the translation of a small rotation across its
-          // axis: noisy votes of a translation would not cluster. A direct
-          // pair whose rotation is small votes as the pure translation when
-          // that aligns the patches too (the simpler model; a true rotation
-          // this small would tilt the far patch points off the surface).
-          if(!mirrored && w == 1. && R.trace() > 1. + 2. * std::cos(translation_snap_angle)) {
-            Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
-            shift.topRightCorner<3, 1>() = pb - pa;
-            if(internal::patch_error(patches[i], shift, grid, tree, alignment_tolerance * spacing) <= alignment_tolerance * spacing) {
-              A = shift;
-              symmetry_normalised = shift;
-            }
-          }
-          Transformation t;
-          t.log = lie.log(A);
-          t.matrix = denormalization * symmetry_normalised * cloud.normalization;
-          t.source = i;
-          t.target = j;
-          t.mirrored = mirrored;
-          found[slot].push_back(t);
-        }
-        if(found[slot].size() == first + 2) {
-          // key: trace, then (for ties, e.g. the two reflections of a sample
-          // with itself) how far the candidate moves the patch's far point
-          auto key = [&](const Transformation& t) {
-            const Eigen::Vector3d q = patches[i].empty() ? pa : patches[i].front();
-            const Eigen::Matrix4d normalised = cloud.normalization * t.matrix * denormalization;
-            return std::make_pair(t.matrix.topLeftCorner<3, 3>().trace(),
-                                  ((normalised * q.homogeneous()).head<3>() - q).norm());
-          };
-          const auto k0 = key(found[slot][first]), k1 = key(found[slot][first + 1]);
-          const bool tie = std::abs(k0.first - k1.first) <= 1e-9;
-          if(tie ? k0.second < k1.second : k0.first < k1.first)
-            std::swap(found[slot][first], found[slot][first + 1]);
-        }
-      }
-    }
+    pair_source(sources[slot], found[slot], counts[slot]);
     return pairing.step();
   });
   if(progress.cancelled())
     return cloud; // no votes
-  // the slots' votes in slot order, each slot freed once appended: the
-  // reserved block is touched only as it is written, so the peak is about
-  // the votes once, not twice (on a continuum, 3 million votes of 208 bytes:
-  // CGAL's cylinder.off peaked at 1.2 GB)
-  std::size_t total = 0;
-  for(std::size_t slot = 0; slot < n_sources; ++slot) {
-    total += found[slot].size();
-    cloud.pairs_tested += counts[slot].tested;
-    cloud.rejected_signature += counts[slot].signature;
-    cloud.rejected_alignment += counts[slot].alignment;
-  }
-  cloud.transformations.reserve(total);
-  for(std::vector<Transformation>& votes : found) {
-    cloud.transformations.insert(cloud.transformations.end(), votes.begin(), votes.end());
-    std::vector<Transformation>().swap(votes);
-  }
+  internal::gather_votes(found, counts, cloud);
   progress.report(1.);
   return cloud;
 }
