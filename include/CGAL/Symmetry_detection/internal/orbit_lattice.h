@@ -141,6 +141,9 @@ private:
     }
   }
 
+  // Fits a 1-D lattice to the free members, of coefficients c along e: a
+  // rotational orbit (discrete or continuous), or a translational, helical
+  // or scaling one; false if it is no orbit.
   template <class Metric>
   bool fit_line(Vector7 e, const std::vector<std::size_t>& members, const std::vector<double>& c, const Metric& metric,
                 double threshold, Orbit& orbit) const
@@ -149,18 +152,7 @@ private:
     for(std::size_t k = 1; k < members.size(); ++k)
       if(m_weights[members[k]] > m_weights[members[top]])
         top = k;
-    Symmetry_kind kind = m_symmetries[m_candidates[members[top]]].kind;
-    if(kind == Symmetry_kind::rotation || kind == Symmetry_kind::screw) {
-      // helical when the line's translation along the axis, over its smallest
-      // member's angle, is over 3% of the scale (a rotation refined on a
-      // coarse mesh may slide by less and be classified a screw)
-      double smallest = CGAL_PI;
-      for(std::size_t k = 0; k < members.size(); ++k)
-        smallest = (std::min)(smallest, m_logs[members[k]].head<3>().norm());
-      const double turn = e.head<3>().norm();
-      const double pitch = turn > 0 ? std::abs(e.head<3>().dot(e.segment<3>(3))) / (turn * turn) : 0.;
-      kind = pitch * smallest > 0.03 ? Symmetry_kind::screw : Symmetry_kind::rotation;
-    }
+    const Symmetry_kind kind = line_kind(e, members, top);
     orbit.dimension = 1;
     orbit.members.clear();
     orbit.coefficients.clear();
@@ -169,78 +161,134 @@ private:
     std::vector<double> a(members.size());
     for(std::size_t k = 0; k < members.size(); ++k)
       a[k] = std::abs(c[k]);
+    return kind == Symmetry_kind::rotation ? fit_rotational_line(e, members, c, a, metric, threshold, orbit)
+                                           : fit_linear_line(kind, e, members, c, a, metric, threshold, orbit);
+  }
 
-    if(kind == Symmetry_kind::rotation) {
-      orbit.kind = Orbit_kind::rotational;
-      std::vector<double> theta(members.size());
-      for(std::size_t k = 0; k < members.size(); ++k)
-        theta[k] = m_logs[members[k]].head<3>().norm();
-      // the smallest order explaining most of the members' weight (outliers
-      // leave the orbit), with a third of its distinct rotations present
-      double total = 0;
-      for(std::size_t k = 0; k < members.size(); ++k)
-        total += m_weights[members[k]];
-      int order = 0;
-      std::vector<int> multiple(members.size(), 0);
-      for(int n = 2; n <= 90 && order == 0; ++n) {
-        const double step = 2. * CGAL_PI / n, tolerance = (std::min)(1.5 * CGAL_PI / 180., 0.15 * step);
-        double explained = 0;
-        std::set<int> distinct;
-        for(std::size_t k = 0; k < members.size(); ++k) {
-          multiple[k] = static_cast<int>(std::lround(theta[k] / step));
-          if(multiple[k] >= 1 && std::abs(theta[k] - multiple[k] * step) <= tolerance) {
-            explained += m_weights[members[k]];
-            distinct.insert(multiple[k]);
-          } else
-            multiple[k] = 0;
-        }
-        if(explained >= 0.8 * total && 3 * distinct.size() >= static_cast<std::size_t>(n / 2))
-          order = n;
-      }
-      const bool discrete = order >= 2;
-      Vector7 g;
-      if(discrete) {
-        if(order == 2)
-          return false; // a single half-turn is a symmetry, not a pattern
-        double num = 0, den = 0;
-        for(std::size_t k = 0; k < members.size(); ++k) {
-          num += a[k] * multiple[k];
-          den += double(multiple[k]) * multiple[k];
-        }
-        g = (num / den) * e;
-      } else {
-        if(members.size() < 3)
-          return false;
-        g = e;
-      }
-      // a pure rotation: no translation along the axis, no scale
-      const Vector3 w = g.head<3>().normalized();
-      g.segment<3>(3) -= w.dot(g.segment<3>(3)) * w;
-      g[6] = 0;
-      g *= (discrete ? 2. * CGAL_PI / order : 1.) / g.head<3>().norm();
-      orbit.continuous = !discrete;
-      orbit.order = discrete ? order : 0;
-      for(std::size_t k = 0; k < members.size(); ++k) {
-        if(discrete && multiple[k] == 0)
-          continue;
-        orbit.members.push_back(members[k]);
-        if(discrete)
-          orbit.coefficients.push_back(std::vector<int>(1, c[k] < 0 ? -multiple[k] : multiple[k]));
-      }
-      if(discrete)
-        extend(g, order - 1, metric, threshold, orbit);
-      set_generators(std::vector<Vector7>(1, g), orbit);
-      return true;
-    }
+  // the kind of the line's heaviest member; a rotation or screw is helical
+  // when the line's translation along the axis, over its smallest member's
+  // angle, is over 3% of the scale (a rotation refined on a coarse mesh may
+  // slide by less and be classified a screw)
+  Symmetry_kind line_kind(const Vector7& e, const std::vector<std::size_t>& members, std::size_t top) const
+  {
+    const Symmetry_kind kind = m_symmetries[m_candidates[members[top]]].kind;
+    if(kind != Symmetry_kind::rotation && kind != Symmetry_kind::screw)
+      return kind;
+    double smallest = CGAL_PI;
+    for(std::size_t k = 0; k < members.size(); ++k)
+      smallest = (std::min)(smallest, m_logs[members[k]].head<3>().norm());
+    const double turn = e.head<3>().norm();
+    const double pitch = turn > 0 ? std::abs(e.head<3>().dot(e.segment<3>(3))) / (turn * turn) : 0.;
+    return pitch * smallest > 0.03 ? Symmetry_kind::screw : Symmetry_kind::rotation;
+  }
 
+  template <class Metric>
+  bool fit_rotational_line(const Vector7& e, const std::vector<std::size_t>& members, const std::vector<double>& c,
+                           const std::vector<double>& a, const Metric& metric, double threshold, Orbit& orbit) const
+  {
+    orbit.kind = Orbit_kind::rotational;
+    std::vector<int> multiple;
+    const int order = rotation_order(members, multiple);
+    const bool discrete = order >= 2;
+    if(discrete && order == 2)
+      return false; // a single half-turn is a symmetry, not a pattern
+    if(!discrete && members.size() < 3)
+      return false;
+    Vector7 g = discrete ? fitted_generator(e, a, multiple) : e;
+    // a pure rotation: no translation along the axis, no scale
+    const Vector3 w = g.head<3>().normalized();
+    g.segment<3>(3) -= w.dot(g.segment<3>(3)) * w;
+    g[6] = 0;
+    g *= (discrete ? 2. * CGAL_PI / order : 1.) / g.head<3>().norm();
+    orbit.continuous = !discrete;
+    orbit.order = discrete ? order : 0;
+    add_members(members, c, multiple, discrete, orbit);
+    if(discrete)
+      extend(g, order - 1, metric, threshold, orbit);
+    set_generators(std::vector<Vector7>(1, g), orbit);
+    return true;
+  }
+
+  template <class Metric>
+  bool fit_linear_line(Symmetry_kind kind, const Vector7& e, const std::vector<std::size_t>& members,
+                       const std::vector<double>& c, const std::vector<double>& a, const Metric& metric,
+                       double threshold, Orbit& orbit) const
+  {
     orbit.kind = kind == Symmetry_kind::translation ? Orbit_kind::translational
                  : kind == Symmetry_kind::screw     ? Orbit_kind::helical
                                                     : Orbit_kind::scaling;
-    // the longest step of which most of the members' weight are multiples
+    std::vector<int> multiple;
+    const double step = line_step(members, a, multiple);
+    const bool discrete = step > 0;
+    if(!discrete && members.size() < 3)
+      return false;
+    Vector7 g;
+    if(discrete)
+      g = fitted_generator(e, a, multiple);
+    else if(e.head<3>().norm() > 1e-2)
+      g = e / e.head<3>().norm(); // unit angle
+    else
+      g = e / (e.segment<3>(3).norm() * scale()); // unit length in the input's units
+    orbit.continuous = !discrete;
+    const int largest = add_members(members, c, multiple, discrete, orbit);
+    std::size_t order = 0;
+    if(discrete) {
+      extend(g, largest + 2, metric, threshold, orbit);
+      std::vector<std::pair<int, double> > areas;
+      for(std::size_t k = 0; k < orbit.members.size(); ++k)
+        areas.emplace_back(std::abs(orbit.coefficients[k][0]), m_symmetries[m_candidates[orbit.members[k]]].area_rel);
+      order = instances(areas, kind == Symmetry_kind::similarity);
+    }
+    orbit.order = order;
+    set_generators(std::vector<Vector7>(1, g), orbit);
+    return true;
+  }
+
+  double total_weight(const std::vector<std::size_t>& members) const
+  {
     double total = 0;
     for(std::size_t k = 0; k < members.size(); ++k)
       total += m_weights[members[k]];
-    std::vector<int> multiple(members.size(), 0);
+    return total;
+  }
+
+  // the smallest order n explaining most of the members' weight by their
+  // angles, multiples of 2 pi / n (outliers leave the orbit), with a third
+  // of its distinct rotations present; 0 if none up to 90. `multiple`
+  // receives each member's multiple of the step (0 for an outlier).
+  int rotation_order(const std::vector<std::size_t>& members, std::vector<int>& multiple) const
+  {
+    std::vector<double> theta(members.size());
+    for(std::size_t k = 0; k < members.size(); ++k)
+      theta[k] = m_logs[members[k]].head<3>().norm();
+    const double total = total_weight(members);
+    multiple.assign(members.size(), 0);
+    for(int n = 2; n <= 90; ++n) {
+      const double step = 2. * CGAL_PI / n, tolerance = (std::min)(1.5 * CGAL_PI / 180., 0.15 * step);
+      double explained = 0;
+      std::set<int> distinct;
+      for(std::size_t k = 0; k < members.size(); ++k) {
+        multiple[k] = static_cast<int>(std::lround(theta[k] / step));
+        if(multiple[k] >= 1 && std::abs(theta[k] - multiple[k] * step) <= tolerance) {
+          explained += m_weights[members[k]];
+          distinct.insert(multiple[k]);
+        } else
+          multiple[k] = 0;
+      }
+      if(explained >= 0.8 * total && 3 * distinct.size() >= static_cast<std::size_t>(n / 2))
+        return n;
+    }
+    return 0;
+  }
+
+  // the longest step of which most of the members' weight are multiples (of
+  // coefficients a), 0 if none; `multiple` receives each member's multiple
+  // of it (0 for an outlier)
+  double line_step(const std::vector<std::size_t>& members, const std::vector<double>& a,
+                   std::vector<int>& multiple) const
+  {
+    const double total = total_weight(members);
+    multiple.assign(members.size(), 0);
     double step = 0;
     for(std::size_t base = 0; base < members.size(); ++base)
       for(int m = 1; m <= 4; ++m) {
@@ -263,23 +311,26 @@ private:
           multiple = n;
         }
       }
-    const bool discrete = step > 0;
-    if(!discrete && members.size() < 3)
-      return false;
-    Vector7 g;
-    if(discrete) {
-      double num = 0, den = 0;
-      for(std::size_t k = 0; k < members.size(); ++k) {
-        num += a[k] * multiple[k];
-        den += double(multiple[k]) * multiple[k];
-      }
-      g = (num / den) * e;
-    } else if(e.head<3>().norm() > 1e-2) {
-      g = e / e.head<3>().norm(); // unit angle
-    } else {
-      g = e / (e.segment<3>(3).norm() * scale()); // unit length in the input's units
+    return step;
+  }
+
+  // the generator along e whose multiples fit the coefficients a best (least squares)
+  static Vector7 fitted_generator(const Vector7& e, const std::vector<double>& a, const std::vector<int>& multiple)
+  {
+    double num = 0, den = 0;
+    for(std::size_t k = 0; k < a.size(); ++k) {
+      num += a[k] * multiple[k];
+      den += double(multiple[k]) * multiple[k];
     }
-    orbit.continuous = !discrete;
+    return (num / den) * e;
+  }
+
+  // the members (all, or those of a multiple for a discrete orbit, with
+  // their signed multiple as coefficient) join the orbit; returns the
+  // largest multiple
+  int add_members(const std::vector<std::size_t>& members, const std::vector<double>& c,
+                  const std::vector<int>& multiple, bool discrete, Orbit& orbit) const
+  {
     int largest = 0;
     for(std::size_t k = 0; k < members.size(); ++k) {
       if(discrete && multiple[k] == 0)
@@ -290,17 +341,7 @@ private:
         largest = (std::max)(largest, multiple[k]);
       }
     }
-    std::size_t order = 0;
-    if(discrete) {
-      extend(g, largest + 2, metric, threshold, orbit);
-      std::vector<std::pair<int, double> > areas;
-      for(std::size_t k = 0; k < orbit.members.size(); ++k)
-        areas.emplace_back(std::abs(orbit.coefficients[k][0]), m_symmetries[m_candidates[orbit.members[k]]].area_rel);
-      order = instances(areas, kind == Symmetry_kind::similarity);
-    }
-    orbit.order = order;
-    set_generators(std::vector<Vector7>(1, g), orbit);
-    return true;
+    return largest;
   }
 
   // The instances of a discrete 1-D pattern, as a person counts them, from
