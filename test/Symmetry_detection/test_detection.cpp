@@ -286,6 +286,27 @@ TEST(SampleSurface, CornersOfSharpEdgesCarryExactFrames)
     ASSERT_EQ(c.samples[c.samples.size() - k].d_max, a.samples[a.samples.size() - k].d_max);
   EXPECT_EQ(SD::sample_surface(sd_test::torus(2., 0.6), SDP::number_of_samples(400)).corners, 0u);
   EXPECT_EQ(SD::sample_surface(m, SDP::sharp_angle(100., SDP::number_of_samples(400))).corners, 0u);
+  // an open tube's two boundary circles are sharp (one triangle per edge)
+  // but turn by 10 degrees at each vertex: sharp edges, and no corner
+  Mesh tube;
+  std::vector<Mesh::Vertex_index> ring;
+  for(int j = 0; j < 2; ++j)
+    for(int i = 0; i < 36; ++i)
+      ring.push_back(tube.add_vertex(sd_test::K::Point_3(std::cos(i * CGAL_PI / 18), std::sin(i * CGAL_PI / 18), j)));
+  for(int i = 0; i < 36; ++i) {
+    tube.add_face(ring[i], ring[(i + 1) % 36], ring[36 + (i + 1) % 36]);
+    tube.add_face(ring[i], ring[36 + (i + 1) % 36], ring[36 + i]);
+  }
+  EXPECT_EQ(SD::sample_surface(tube, SDP::number_of_samples(400)).corners, 0u);
+  // fewer kept than the corners have: those of ranks k 36 / 20, in order
+  const SD::Sample_set few = SD::sample_surface(m, SDP::number_of_samples(80));
+  ASSERT_EQ(few.corners, 20u);
+  for(std::size_t k = 0; k < few.corners; ++k) {
+    const SD::Sample& s = few.samples[few.samples.size() - few.corners + k];
+    const SD::Sample& t = a.samples[a.samples.size() - a.corners + k * a.corners / few.corners];
+    EXPECT_EQ(s.point, t.point) << k;
+    EXPECT_EQ(s.d_max, t.d_max) << k;
+  }
 }
 
 TEST(SampleSurface, RealMeshFromCgalDataSet)

@@ -187,8 +187,6 @@ public:
     add_patches<ConcurrencyTag>(samples.samples, c, scale, points.size());
   }
 
-  // the accepted mean distance of a mapped patch (normalised units)
-  double accepted_distance() const { return m_accepted; }
   const std::vector<Eigen::Vector3d>& patch(std::size_t i) const { return m_patches[i]; }
   // whether A (normalised) maps the patch of sample i onto the support
   bool aligns(std::size_t i, const Eigen::Matrix4d& A) const

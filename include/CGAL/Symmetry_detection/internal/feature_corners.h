@@ -61,17 +61,19 @@ public:
       counts.push_back(scratch.size());
       total += scratch.size();
     });
-    // the samples of ranks i * total / max_samples (all of them if fewer)
+    // the samples of ranks i * total / n, i < n (all of them if fewer than max_samples)
     const std::size_t n = (std::min)(total, max_samples);
+    if(n == 0) // sharp edges, no corner
+      return kept;
+    auto rank = [&](std::size_t i) { return i * total / n; };
     std::size_t next = 0, first = 0, k = 0;
     for_each_position([&](std::size_t v, std::size_t triangle) {
       const std::size_t count = counts[k++];
-      const std::size_t rank = next * total / n;
-      if(next < n && rank < first + count) {
+      if(next < n && rank(next) < first + count) {
         scratch.clear();
         add_corner(v, triangle, scratch);
-        for(; next < n && next * total / n < first + count; ++next)
-          kept.push_back(scratch[next * total / n - first]);
+        for(; next < n && rank(next) < first + count; ++next)
+          kept.push_back(scratch[rank(next) - first]);
       }
       first += count;
     });
