@@ -4,7 +4,7 @@
 # are present.
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev
-          libtbb-dev doxygen libcgal-demo)
+          libtbb-dev doxygen libcgal-demo nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

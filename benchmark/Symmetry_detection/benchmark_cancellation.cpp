@@ -14,6 +14,7 @@
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
+#include "results.h" // the tests' view of the results
 #include "scenes.h" // the tests' procedural meshes
 #include "wavy_height_field.h"
 #include "test_util.h"
@@ -92,7 +93,7 @@ static void print_row(const std::string& name, const Mesh& m, const Record& reco
 
 static void row(const std::string& name, const Mesh& m)
 {
-  std::vector<SD::Symmetry> found;
+  std::vector<sd_test::Symmetry> found;
   auto run = [&](const std::function<bool(double)>& callback) {
     found.clear();
     SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::callback(callback));
@@ -113,10 +114,10 @@ static void group_row(const std::string& file)
     std::fprintf(stderr, "benchmark_cancellation: cannot read %s\n", file.c_str());
     return;
   }
-  std::vector<SD::Symmetry> detected;
+  std::vector<sd_test::Symmetry> detected;
   SD::Detection_statistics stats;
-  SD::detect_symmetries<Par>(m, std::back_inserter(detected), CGAL::parameters::default_values(), &stats);
-  std::vector<SD::Symmetry> symmetries;
+  SD::detect_symmetries<Par>(m, std::back_inserter(detected), SD::parameters::statistics(&stats));
+  std::vector<sd_test::Symmetry> symmetries;
   SD::Symmetry_group group;
   auto run = [&](const std::function<bool(double)>& callback) {
     symmetries = detected;

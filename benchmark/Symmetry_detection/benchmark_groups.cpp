@@ -7,6 +7,7 @@
 // Usage: benchmark_groups [DATA_DIR [mesh.off ...]]
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
+#include "results.h" // the tests' view of the results
 #include "brute_force_group.h"
 
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -51,9 +52,9 @@ int main(int argc, char** argv)
                            (truth.inversion ? "i" : "-");
 
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<SD::Symmetry> found;
+    std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(mesh, std::back_inserter(found), CGAL::parameters::default_values(), &stats);
+    SD::detect_symmetries<Par>(mesh, std::back_inserter(found), SD::parameters::statistics(&stats));
     const SD::Symmetry_group group = SD::find_symmetry_group<Par>(mesh, found, stats);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 

@@ -15,6 +15,7 @@
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/property_map.h>
 
+#include "results.h" // the tests' view of the results
 #include "ground_truth.h"
 
 #include <chrono>
@@ -40,12 +41,12 @@ sd_test::Score score_as_scan(const sd_test::Scene& scene, double& ms)
   const auto t0 = std::chrono::steady_clock::now();
   CGAL::jet_estimate_normals<Par>(points, 18, np);
   points.erase(SD::orient_normals_per_component<Par>(points, 18, np), points.end());
-  std::vector<SD::Symmetry> found;
+  std::vector<sd_test::Point_symmetry> found;
   SD::detect_symmetries<Par>(points, std::back_inserter(found), np);
   ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::vector<Eigen::Matrix4d> matrices;
-  for(const SD::Symmetry& s : found)
-    matrices.push_back(s.matrix);
+  for(const sd_test::Point_symmetry& s : found)
+    matrices.push_back(s.matrix());
   return sd_test::score(matrices, scene);
 }
 
@@ -70,19 +71,19 @@ int main(int argc, char** argv)
       continue;
     for(double level : levels) {
       const sd_test::Scene scene = named.second.with_noise(level, 7);
-      std::vector<SD::Symmetry> found;
+      std::vector<sd_test::Symmetry> found;
       SD::Detection_statistics stats;
       const auto t0 = std::chrono::steady_clock::now();
-      SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), CGAL::parameters::default_values(), &stats);
+      SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), SD::parameters::statistics(&stats));
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       std::vector<Eigen::Matrix4d> matrices;
-      for(const SD::Symmetry& s : found)
-        matrices.push_back(s.matrix);
+      for(const sd_test::Symmetry& s : found)
+        matrices.push_back(s.matrix());
       const sd_test::Score score = sd_test::score(matrices, scene);
       const std::size_t detected = found.size();
       const SD::Symmetry_group group = SD::find_symmetry_group<Par>(scene.mesh, found, stats);
       for(std::size_t k = detected; k < found.size(); ++k)
-        matrices.push_back(found[k].matrix);
+        matrices.push_back(found[k].matrix());
       const sd_test::Score completed = sd_test::score(matrices, scene);
       double scan_ms = 0;
       const sd_test::Score scan = score_as_scan(scene, scan_ms);

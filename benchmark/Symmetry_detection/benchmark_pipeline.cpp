@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
+#include "results.h" // the tests' view of the results
 #include "scenes.h" // the tests' procedural meshes
 #include "wavy_height_field.h"
 #include "test_util.h"
@@ -66,10 +67,10 @@ static double floor_ms(const Mesh& m)
 static void row(const std::string& name, const Mesh& m)
 {
   const double floor_time = floor_ms(m);
-  std::vector<SD::Symmetry> found;
+  std::vector<sd_test::Symmetry> found;
   SD::Detection_statistics stats;
   const auto t0 = std::chrono::steady_clock::now();
-  SD::detect_symmetries<Par>(m, std::back_inserter(found), CGAL::parameters::default_values(), &stats);
+  SD::detect_symmetries<Par>(m, std::back_inserter(found), SD::parameters::statistics(&stats));
   const double detection = since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   const SD::Symmetry_group group = SD::find_symmetry_group<Par>(m, found, stats);
@@ -104,9 +105,9 @@ int main(int argc, char** argv)
   const Eigen::Vector3d axis(0, 0, 1), c(0, 0, 0);
   const Mesh ring = sd_test::copies(sd_test::blob(49, 96, 48), sd_test::powers(sd_test::screw(axis, c, M_PI / 4, 0), 8,
                                                                                sd_test::rigid(rnd.rotation(), Eigen::Vector3d(4, 0, 0))));
-  std::vector<SD::Symmetry> symmetries;
+  std::vector<sd_test::Symmetry> symmetries;
   SD::Detection_statistics stats;
-  SD::detect_symmetries<Par>(ring, std::back_inserter(symmetries), CGAL::parameters::default_values(), &stats);
+  SD::detect_symmetries<Par>(ring, std::back_inserter(symmetries), SD::parameters::statistics(&stats));
   const SD::Transformation_cloud cloud = SD::pair_samples<Par>(SD::sample_surface<Par>(ring));
   std::vector<SD::Orbit_ransac<>::Log_vector> direct;
   for(const SD::Transformation& t : cloud.transformations)
@@ -132,9 +133,9 @@ int main(int argc, char** argv)
     std::printf("%-34s %9zu %12d %10zu %8.0f\n", "Orbit_ransac on raw votes, k = 1", points.size(), 200, best,
                 since(t0));
   }
-  std::vector<SD::Orbit> orbits;
+  std::vector<sd_test::Orbit> orbits;
   const auto t1 = std::chrono::steady_clock::now();
-  SD::find_orbits(symmetries, stats, std::back_inserter(orbits));
+  SD::detect_orbits(symmetries, std::back_inserter(orbits));
   std::printf("%-34s %9zu %12s %10zu %8.2f\n", "find_orbits on the symmetries", symmetries.size(), "all",
               orbits.size(), since(t1));
   return 0;

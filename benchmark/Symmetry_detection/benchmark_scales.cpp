@@ -6,6 +6,7 @@
 // Usage: benchmark_scales [trials per range (6)]
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 
+#include "results.h" // the tests' view of the results
 #include "ground_truth.h"
 
 #include <algorithm>
@@ -26,13 +27,13 @@ struct Tally
 };
 
 // the rank of the first detected symmetry matching T (-1 if none)
-int rank_of(const std::vector<SD::Symmetry>& found, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& source,
+int rank_of(const std::vector<sd_test::Symmetry>& found, const Eigen::Matrix4d& T, const std::vector<Eigen::Vector3d>& source,
             double diagonal)
 {
   const double w = std::cbrt(T.topLeftCorner<3, 3>().determinant());
   for(std::size_t k = 0; k < found.size(); ++k) {
-    const bool scale_ok = std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
-    if(scale_ok && sd_test::point_error(found[k].matrix, T, source) < 0.01 * diagonal)
+    const bool scale_ok = std::abs(found[k].scale() - w) < 0.02 * w || std::abs(found[k].scale() - 1. / w) < 0.02 / w;
+    if(scale_ok && sd_test::point_error(found[k].matrix(), T, source) < 0.01 * diagonal)
       return static_cast<int>(k);
   }
   return -1;
@@ -53,7 +54,7 @@ Tally run_range(double r, int trials)
     const sd_test::Mesh shape = sd_test::blob(41 + trial);
     const sd_test::Mesh mesh = sd_test::copies(shape, placements);
     const double diagonal = sd_test::diagonal(mesh);
-    std::vector<SD::Symmetry> found;
+    std::vector<sd_test::Symmetry> found;
     const auto t0 = std::chrono::steady_clock::now();
     SD::detect_symmetries<Par>(mesh, std::back_inserter(found), CGAL::parameters::random_seed(trial));
     tally.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -9,6 +9,7 @@
 // Usage: benchmark_worst_cases [MAX_FACES (default 1000000)] [LIMIT_SECONDS (default 600)]
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 
+#include "results.h" // the tests' view of the results
 #include "scenes.h" // the tests' procedural meshes
 #include "wavy_height_field.h" // and height_field()
 
@@ -99,11 +100,11 @@ template <class Input, class NamedParameters>
 Run detect(const Input& input, const NamedParameters& np)
 {
   Run run;
-  std::vector<SD::Symmetry> found;
-  SD::detect_symmetries<Par>(input, std::back_inserter(found), np, &run.stats);
+  std::vector<typename sd_test::Symmetry_of<Input>::type> found;
+  SD::detect_symmetries<Par>(input, std::back_inserter(found), SD::parameters::statistics(&run.stats, np));
   run.symmetries = found.size();
-  for(const SD::Symmetry& s : found)
-    run.global += s.area_rel >= 0.85;
+  for(const auto& s : found)
+    run.global += s.area_ratio() >= 0.85;
   return run;
 }
 

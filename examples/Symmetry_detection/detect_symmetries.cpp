@@ -10,6 +10,8 @@
 
 #include "read_input.h"     // the input, read and checked
 #include "allocation_cap.h" // (while reading it)
+#include "default_scene.h"  // the built-in input
+#include "write_results.h"  // the table and the JSON
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
@@ -138,99 +140,88 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-// The built-in scene: an asymmetric bumpy ball (a sphere densely covered with
-// random smooth bumps, so no piece of it is symmetric to another), a copy
-// moved by a screw, and a mirror image: a screw and a reflection to find.
-Mesh default_scene()
+// Writes `text` to `path` (- for standard output), never as a partial file:
+// aside, then renamed.
+void write_file(const std::string& path, const std::string& text)
 {
-  const int nu = 128, nv = 64;
-  std::mt19937_64 gen(2016);
-  std::normal_distribution<double> normal;
-  std::uniform_real_distribution<double> height(0.1, 0.3);
-  std::vector<std::pair<Eigen::Vector3d, double> > bumps;
-  for(int k = 0; k < 80; ++k)
-    bumps.emplace_back(Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized(),
-                       height(gen) * (k % 2 ? 1. : -0.6));
-  auto ball_point = [&](double theta, double phi) {
-    const Eigen::Vector3d x(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
-    double r = 1.;
-    for(const auto& b : bumps)
-      r += b.second * std::exp(-(x - b.first).squaredNorm() / 0.12);
-    return Eigen::Vector3d(r * x);
+  if(path == "-") {
+    std::cout << text;
+    return;
+  }
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream out(temporary);
+    if(!(out << text) || !out.flush())
+      fail("cannot write " + path);
+  }
+  if(interrupted)
+    std::remove(temporary.c_str());
+  stop_if_interrupted();
+  if(std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    fail("cannot write " + path);
+  }
+}
+
+double ms_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The stages on `input` (a mesh, or a point set with `input_np` naming its
+// maps), the orbits and the group, then the table and the JSON.
+template <class Symmetry, class Input, class InputNamedParameters>
+void run(const Input& input, const InputNamedParameters& input_np, const Options& options,
+         Results<Symmetry, SD::Orbit<K> >& r, std::chrono::steady_clock::time_point start)
+{
+  int shown = -1;
+  const std::function<bool(double)> progress = [&](double x) {
+    const int percent = static_cast<int>(100 * x + 0.5);
+    if(!options.quiet && percent != shown && isatty_stderr())
+      std::fprintf(stderr, "\rdetect_symmetries: %3d%%", percent);
+    shown = percent;
+    return !interrupted;
   };
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 2).normalized()).toRotationMatrix();
-  Mesh scene;
-  for(int copy = 0; copy < 3; ++copy) {
-    auto place = [&](Eigen::Vector3d p) {
-      if(copy == 1)
-        p = R * p + Eigen::Vector3d(4, 1, 0);
-      if(copy == 2)
-        p = Eigen::Vector3d(p.x(), -p.y() - 4, p.z()); // mirror image through y = -2
-      return scene.add_vertex(K::Point_3(p.x(), p.y(), p.z()));
-    };
-    const bool flip = copy == 2; // keep the mirror image's normals outward
-    auto face = [&](Mesh::Vertex_index a, Mesh::Vertex_index b, Mesh::Vertex_index c) {
-      flip ? scene.add_face(a, c, b) : scene.add_face(a, b, c);
-    };
-    const Mesh::Vertex_index south = place(Eigen::Vector3d(ball_point(0, -CGAL_PI / 2)));
-    std::vector<Mesh::Vertex_index> ring;
-    for(int j = 1; j < nv; ++j)
-      for(int i = 0; i < nu; ++i)
-        ring.push_back(place(ball_point(2 * CGAL_PI * i / nu, -CGAL_PI / 2 + CGAL_PI * j / nv)));
-    const Mesh::Vertex_index north = place(Eigen::Vector3d(ball_point(0, CGAL_PI / 2)));
-    auto at = [&](int j, int i) { return ring[(j - 1) * nu + (i % nu)]; };
-    for(int i = 0; i < nu; ++i) {
-      face(south, at(1, i + 1), at(1, i));
-      face(north, at(nv - 1, i), at(nv - 1, i + 1));
-    }
-    for(int j = 1; j < nv - 1; ++j)
-      for(int i = 0; i < nu; ++i) {
-        face(at(j, i), at(j, i + 1), at(j + 1, i + 1));
-        face(at(j, i), at(j + 1, i + 1), at(j + 1, i));
-      }
-  }
-  return scene;
+  SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
+      input, std::back_inserter(r.symmetries),
+      SD::parameters::statistics(&r.stats,
+          SD::parameters::rigid_only(options.rigid,
+              SD::parameters::reflections(options.reflections,
+                  input_np.number_of_samples(options.samples).random_seed(options.seed).callback(progress)))));
+  stop_if_interrupted();
+  const auto orbits_start = std::chrono::steady_clock::now();
+  if(options.orbits)
+    SD::detect_orbits(r.symmetries, std::back_inserter(r.orbits), CGAL::parameters::random_seed(options.seed));
+  r.orbits_ms = ms_since(orbits_start);
+  // the point group, after the orbits (whose members index the detected
+  // symmetries): its composed elements are appended to the symmetries
+  // (a signal cancels it too: its search took seconds on CAD parts)
+  const auto group_start = std::chrono::steady_clock::now();
+  if(options.group)
+    r.group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
+        input, r.symmetries, r.stats,
+        input_np.random_seed(options.seed).callback(std::function<bool(double)>([](double) { return !interrupted; })));
+  r.group_ms = ms_since(group_start);
+  stop_if_interrupted();
+  if(!options.quiet && isatty_stderr())
+    std::fprintf(stderr, "\n");
+  r.total_ms = ms_since(start);
+  print_table(r);
+  if(!options.json.empty())
+    write_file(options.json, results_json(r));
 }
 
-// ---- JSON ---------------------------------------------------------------------
-
-std::string num(double x)
+template <class R>
+void describe(R& r, const std::string& path, const Options& options, int threads)
 {
-  if(!std::isfinite(x))
-    return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
-}
-
-std::string vec(const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
-
-std::string matrix(const Eigen::Matrix4d& m)
-{
-  std::string s = "[";
-  for(int i = 0; i < 4; ++i) {
-    s += i ? ", [" : "[";
-    for(int j = 0; j < 4; ++j)
-      s += (j ? ", " : "") + num(i == 3 ? (j == 3 ? 1. : 0.) : m(i, j));
-    s += "]";
-  }
-  return s + "]";
-}
-
-std::string quoted(const std::string& text)
-{
-  std::string s = "\"";
-  for(char c : text) {
-    if(c == '"' || c == '\\')
-      s += '\\';
-    if(static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      s += buffer;
-    } else
-      s += c;
-  }
-  return s + "\"";
+  r.path = path;
+  r.seed = options.seed;
+  r.samples = options.samples;
+  r.rigid = options.rigid;
+  r.reflections = options.reflections;
+  r.orbits_asked = options.orbits;
+  r.group_asked = options.group;
+  r.threads = threads;
 }
 
 } // namespace
@@ -266,227 +257,20 @@ int main(int argc, char** argv)
     threads = 1; // built without TBB: the stages run sequentially
 #endif
 
-    int shown = -1;
-    const std::function<bool(double)> progress = [&](double x) {
-      const int percent = static_cast<int>(100 * x + 0.5);
-      if(!options.quiet && percent != shown && isatty_stderr())
-        std::fprintf(stderr, "\rdetect_symmetries: %3d%%", percent);
-      shown = percent;
-      return !interrupted;
-    };
-    std::vector<SD::Symmetry> symmetries;
-    SD::Detection_statistics stats;
-    const auto np = SD::parameters::rigid_only(
-        options.rigid, SD::parameters::reflections(options.reflections, CGAL::parameters::number_of_samples(options.samples)
-                                                                              .random_seed(options.seed)
-                                                                              .callback(progress)));
-    if(points.empty())
-      SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
-    else
-      SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
-          points, std::back_inserter(symmetries),
-          np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()),
-          &stats);
-    stop_if_interrupted();
-    std::vector<SD::Orbit> orbits;
-    const auto orbits_start = std::chrono::steady_clock::now();
-    if(options.orbits)
-      SD::find_orbits(symmetries, stats, std::back_inserter(orbits), CGAL::parameters::random_seed(options.seed));
-    const double orbits_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - orbits_start).count();
-    // the point group, after the orbits (whose members index the detected
-    // symmetries): its composed elements are appended to the symmetries
-    // (a signal cancels it too: its search took seconds on CAD parts)
-    SD::Symmetry_group group;
-    const auto group_start = std::chrono::steady_clock::now();
-    const auto group_np = CGAL::parameters::random_seed(options.seed).callback(
-        std::function<bool(double)>([](double) { return !interrupted; }));
-    if(options.group && points.empty())
-      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats, group_np);
-    else if(options.group)
-      group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
-          points, symmetries, stats,
-          group_np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
-    const double group_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - group_start).count();
-    stop_if_interrupted();
-    if(!options.quiet && isatty_stderr())
-      std::fprintf(stderr, "\n");
-    const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-    // ---- summary table
-    const std::string size = points.empty() ? std::to_string(num_vertices(mesh)) + " vertices, " +
-                                                  std::to_string(num_faces(mesh)) + " faces"
-                                            : std::to_string(points.size()) + " points";
-    std::printf("%s: %s; %zu samples (%zu at corners), %zu votes, %zu clusters, %.0f ms\n", path.c_str(), size.c_str(),
-                stats.samples, stats.corner_samples, stats.transformations, stats.clusters, total_ms);
-    std::printf("noise level %.2e of the diagonal (jet fits on %zu points), tolerance %.2e\n",
-                stats.bbox_diagonal > 0 ? stats.noise_level / stats.bbox_diagonal : 0., stats.number_of_neighbors,
-                stats.bbox_diagonal > 0 ? stats.tolerance / stats.bbox_diagonal : 0.);
-    std::printf("%3s  %-16s %6s %9s %8s  %s\n", "id", "type", "votes", "rms_rel", "area", "axis / plane / vector");
-    for(std::size_t k = 0; k < symmetries.size(); ++k) {
-      const SD::Symmetry& s = symmetries[k];
-      char geometry[200] = "";
-      if(s.has_plane)
-        std::snprintf(geometry, sizeof geometry, "plane n=(%.3f %.3f %.3f) through (%.3g %.3g %.3g)", s.plane_normal.x(),
-                      s.plane_normal.y(), s.plane_normal.z(), s.plane_point.x(), s.plane_point.y(), s.plane_point.z());
-      else if(s.has_axis)
-        std::snprintf(geometry, sizeof geometry, "axis d=(%.3f %.3f %.3f) through (%.3g %.3g %.3g), %.1f deg",
-                      s.axis_direction.x(), s.axis_direction.y(), s.axis_direction.z(), s.axis_point.x(),
-                      s.axis_point.y(), s.axis_point.z(), s.angle * 180 / CGAL_PI);
-      else
-        std::snprintf(geometry, sizeof geometry, "vector (%.3g %.3g %.3g)", s.vector.x(), s.vector.y(), s.vector.z());
-      std::printf("%3zu  %-16s %6s %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind).c_str(),
-                  s.composed ? "comp." : std::to_string(s.votes).c_str(), s.rms_error_rel, 100 * s.area_rel, geometry,
-                  std::abs(s.scale - 1) > 1e-2 ? (" scale " + std::to_string(s.scale)).c_str() : "");
-    }
-    if(symmetries.empty())
-      std::printf("no symmetry found\n");
-    if(options.orbits) {
-      std::printf("%3s  %-13s %3s %6s %6s  %s\n", "id", "orbit", "dim", "order", "votes", "generator / members");
-      for(std::size_t k = 0; k < orbits.size(); ++k) {
-        const SD::Orbit& o = orbits[k];
-        char geometry[200] = "";
-        if(o.kind == SD::Orbit_kind::rotational || o.kind == SD::Orbit_kind::helical)
-          std::snprintf(geometry, sizeof geometry, "axis d=(%.3f %.3f %.3f) through (%.3g %.3g %.3g), %s%.2f deg",
-                        o.axis_direction.x(), o.axis_direction.y(), o.axis_direction.z(), o.axis_point.x(),
-                        o.axis_point.y(), o.axis_point.z(), o.continuous ? "continuous, " : "", o.angle * 180 / CGAL_PI);
-        else
-          std::snprintf(geometry, sizeof geometry, "step (%.3g %.3g %.3g)%s", o.step.x(), o.step.y(), o.step.z(),
-                        o.dimension > 1 ? " and more" : "");
-        std::string members;
-        for(std::size_t m : o.members)
-          members += (members.empty() ? "" : ",") + std::to_string(m);
-        std::printf("%3zu  %-13s %3zu %6s %6zu  %s; members %s\n", k, SD::to_string(o.kind).c_str(), o.dimension,
-                    o.continuous ? "-" : std::to_string(o.order).c_str(), o.votes, geometry, members.c_str());
-      }
-      if(orbits.empty())
-        std::printf("no orbit found\n");
-    }
-
-    if(options.group) {
-      std::string generators;
-      for(std::size_t g : group.generators)
-        generators += (generators.empty() ? "" : ",") + std::to_string(g);
-      std::size_t composed = 0;
-      for(const SD::Symmetry& s : symmetries)
-        composed += s.composed ? 1 : 0;
-      std::printf("group %s: %s%zu elements about (%.3g %.3g %.3g), generators %s; %zu found by composition (comp.)\n",
-                  group.name.c_str(), group.continuous ? "continuous, " : "", group.order, group.center.x(),
-                  group.center.y(), group.center.z(), generators.empty() ? "none" : generators.c_str(), composed);
-    }
-
-    if(options.json.empty())
-      return 0;
-    // ---- JSON (result-format.md)
-    std::ostringstream j;
-    // the metric the detection clusters with (its weights and regulariser)
-    const SD::Adjoint_invariant_metric<> metric(1, 1, SD::parameters::defaults::clustering_gamma, SD::parameters::defaults::clustering_epsilon);
-    j << "{\n  \"input\": {\"path\": " << quoted(path) << ", \"vertices\": " << num_vertices(mesh)
-      << ", \"faces\": " << num_faces(mesh) << ", \"points\": " << points.size() << ", \"bbox_diagonal\": " << num(stats.bbox_diagonal)
-      << "},\n";
-    j << "  \"parameters\": {\"seed\": " << options.seed << ", \"samples\": " << options.samples
-      << ", \"alpha\": " << num(metric.alpha()) << ", \"beta\": " << num(metric.beta()) << ", \"gamma\": "
-      << num(metric.gamma()) << ", \"epsilon\": " << num(SD::parameters::defaults::clustering_epsilon) << ", \"kernel_size\": "
-      << num(stats.kernel_size) << ", \"kernel_size_ratio\": " << num(SD::parameters::defaults::kernel_size_ratio)
-      << ", \"rigid_only\": " << (options.rigid ? "true" : "false")
-      << ", \"reflections\": " << (options.reflections ? "true" : "false") << ", \"orbits\": "
-      << (options.orbits ? "true" : "false") << ", \"group\": " << (options.group ? "true" : "false")
-      << ", \"global_area_ratio\": " << num(SD::parameters::defaults::global_area_ratio)
-      << ", \"umbilic_ratio\": " << num(SD::parameters::defaults::umbilic_ratio)
-      << ", \"flatness_threshold\": " << num(SD::parameters::defaults::flatness_threshold)
-      << ", \"number_of_neighbors\": " << stats.number_of_neighbors
-      << ", \"curvature_tolerance\": " << num(SD::parameters::defaults::curvature_tolerance)
-      << ", \"alignment_tolerance\": " << num(SD::parameters::defaults::alignment_tolerance)
-      << ", \"minimum_area_ratio\": " << num(SD::parameters::defaults::minimum_area_ratio)
-      << ", \"input_scale\": " << num(stats.scale) << ", \"noise_level\": " << num(stats.noise_level)
-      << ", \"tolerance\": " << num(stats.tolerance)
-      << ", \"reference_reflection\": " << matrix(stats.reference_reflection) << "},\n";
-    j << "  \"statistics\": {\"samples\": " << stats.samples << ", \"corner_samples\": " << stats.corner_samples
-      << ", \"pairs\": " << stats.pairs
-      << ", \"transformations\": " << stats.transformations << ", \"clusters\": " << stats.clusters
-      << ", \"threads\": " << threads << "},\n";
-    j << "  \"timings_ms\": {\"sampling\": " << num(stats.timings_ms[0]) << ", \"pairing\": " << num(stats.timings_ms[1])
-      << ", \"clustering\": " << num(stats.timings_ms[2]) << ", \"orbits\": " << num(orbits_ms) << ", \"group\": " << num(group_ms) << ", \"extraction\": "
-      << num(stats.timings_ms[3]) << ", \"total\": " << num(total_ms) << "},\n";
-    j << "  \"symmetries\": [";
-    for(std::size_t k = 0; k < symmetries.size(); ++k) {
-      const SD::Symmetry& s = symmetries[k];
-      j << (k ? ",\n" : "\n") << "    {\"id\": " << k << ", \"type\": " << quoted(SD::to_string(s.kind))
-        << ", \"matrix\": " << matrix(s.matrix) << ", \"log\": [";
-      for(int i = 0; i < 7; ++i)
-        j << (i ? ", " : "") << num(s.log[i]);
-      j << "], \"scale\": " << num(s.scale) << ", \"votes\": " << s.votes << ", \"rms_error_rel\": "
-        << num(s.rms_error_rel) << ", \"region\": {\"faces\": " << s.region_faces.size() << ", \"area_rel\": "
-        << num(s.area_rel) << "}, \"composed\": " << (s.composed ? "true" : "false");
-      if(s.has_axis)
-        j << ", \"axis\": {\"point\": " << vec(s.axis_point) << ", \"direction\": " << vec(s.axis_direction)
-          << ", \"angle_deg\": " << num(s.angle * 180 / CGAL_PI) << "}";
-      if(s.has_plane)
-        j << ", \"plane\": {\"point\": " << vec(s.plane_point) << ", \"normal\": " << vec(s.plane_normal) << "}";
-      if(s.kind == SD::Symmetry_kind::translation || s.kind == SD::Symmetry_kind::screw ||
-         s.kind == SD::Symmetry_kind::glide_reflection || s.kind == SD::Symmetry_kind::point_reflection)
-        j << ", \"vector\": " << vec(s.vector);
-      j << "}";
-    }
-    j << (symmetries.empty() ? "" : "\n  ") << "],\n  \"orbits\": [";
-    for(std::size_t k = 0; k < orbits.size(); ++k) {
-      const SD::Orbit& o = orbits[k];
-      j << (k ? ",\n" : "\n") << "    {\"id\": " << k << ", \"kind\": " << quoted(SD::to_string(o.kind))
-        << ", \"dimension\": " << o.dimension << ", \"generators\": [";
-      for(std::size_t g = 0; g < o.generators.size(); ++g)
-        j << (g ? ", " : "") << matrix(o.generators[g]);
-      j << "], \"order\": " << (o.continuous ? std::string("null") : std::to_string(o.order))
-        << ", \"continuous\": " << (o.continuous ? "true" : "false") << ", \"members\": [";
-      for(std::size_t m = 0; m < o.members.size(); ++m)
-        j << (m ? ", " : "") << o.members[m];
-      j << "], \"coefficients\": [";
-      for(std::size_t m = 0; m < o.coefficients.size(); ++m) {
-        j << (m ? ", [" : "[");
-        for(std::size_t c = 0; c < o.coefficients[m].size(); ++c)
-          j << (c ? ", " : "") << o.coefficients[m][c];
-        j << "]";
-      }
-      j << "], \"votes\": " << o.votes << ", \"angle_deg\": " << num(o.angle * 180 / CGAL_PI);
-      if(o.kind == SD::Orbit_kind::rotational || o.kind == SD::Orbit_kind::helical)
-        j << ", \"axis\": {\"point\": " << vec(o.axis_point) << ", \"direction\": " << vec(o.axis_direction) << "}";
-      j << ", \"step\": " << vec(o.step) << "}";
-    }
-    j << (orbits.empty() ? "" : "\n  ") << "]";
-    if(options.group) {
-      j << ",\n  \"group\": {\"name\": " << quoted(group.name) << ", \"order\": " << group.order
-        << ", \"continuous\": " << (group.continuous ? "true" : "false") << ", \"center\": " << vec(group.center)
-        << ", \"generators\": [";
-      for(std::size_t g = 0; g < group.generators.size(); ++g)
-        j << (g ? ", " : "") << group.generators[g];
-      j << "], \"elements\": [";
-      for(std::size_t e = 0; e < group.elements.size(); ++e) {
-        const SD::Symmetry_group::Element& x = group.elements[e];
-        j << (e ? ",\n" : "\n") << "    {\"symmetry\": " << x.symmetry << ", \"inverse\": " << (x.inverse ? "true" : "false")
-          << ", \"type\": " << quoted(SD::to_string(symmetries[x.symmetry].kind)) << ", \"matrix\": " << matrix(x.matrix) << "}";
-      }
-      j << (group.elements.empty() ? "" : "\n  ") << "]}";
-    }
-    j << "\n}\n";
-    if(options.json == "-") {
-      std::cout << j.str();
+    if(points.empty()) {
+      Results<SD::Symmetry<K, Mesh::Face_index>, SD::Orbit<K> > r;
+      describe(r, path, options, threads);
+      r.vertices = num_vertices(mesh);
+      r.faces = num_faces(mesh);
+      run(mesh, CGAL::parameters::default_values(), options, r, start);
     } else {
-      // never a partial file: write aside, then rename
-      const std::string temporary = options.json + ".partial";
-      {
-        std::ofstream out(temporary);
-        if(!(out << j.str()) || !out.flush())
-          fail("cannot write " + options.json);
-      }
-      if(interrupted)
-        std::remove(temporary.c_str());
-      stop_if_interrupted();
-      if(std::rename(temporary.c_str(), options.json.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        fail("cannot write " + options.json);
-      }
+      Results<SD::Symmetry<K, std::size_t>, SD::Orbit<K> > r;
+      describe(r, path, options, threads);
+      r.points = points.size();
+      run(points,
+          CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+              .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()),
+          options, r, start);
     }
   } catch(const std::bad_alloc&) {
     fail("out of memory (fewer --samples need less)");

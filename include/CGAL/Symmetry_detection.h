@@ -18,8 +18,11 @@
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
+#include <CGAL/Symmetry_detection/Symmetry_kind.h>
+#include <CGAL/Symmetry_detection/Detection_statistics.h>
 #include <CGAL/Symmetry_detection/Symmetry.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/Orbit_kind.h>
 #include <CGAL/Symmetry_detection/Orbit.h>
 #include <CGAL/Symmetry_detection/Orbit_ransac.h>
 #include <CGAL/Symmetry_detection/detect_orbits.h>

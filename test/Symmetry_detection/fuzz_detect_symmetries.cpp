@@ -7,7 +7,7 @@
 //        a scale exponent, then 16-bit coordinates (and 8-bit normals, or
 //        8-bit vertex indices of triangles), given to the library as is.
 // What was read or decoded, if small enough, then goes through the
-// program's stages: detect_symmetries(), find_orbits(), find_symmetry_group().
+// program's stages: detect_symmetries(), detect_orbits(), find_symmetry_group().
 // A clean end is no exception or a std::exception with a message (the
 // library's and the program's errors); a crash, a hang or a sanitizer
 // report is a bug.
@@ -15,6 +15,7 @@
 #include "allocation_cap.h" // the program's allocation functions
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 
 #include <cmath>
@@ -99,30 +100,29 @@ void decode(Bytes bytes, bool point_set, Mesh& mesh, Point_set& points)
   }
 }
 
-// the program's stages after reading, on 2 threads as on a user's machine
+// the program's stages after reading, on 2 threads as on a user's machine:
+// on `input` (the mesh, or the points with `maps` naming their maps)
+template <class Symmetry, class Input, class NamedParameters>
+void run_stages_on(const Input& input, const NamedParameters& maps)
+{
+  std::vector<Symmetry> symmetries;
+  SD::Detection_statistics stats;
+  SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
+      input, std::back_inserter(symmetries),
+      SD::parameters::statistics(&stats, maps.number_of_samples(60).random_seed(1)));
+  std::vector<SD::Orbit<K> > orbits;
+  SD::detect_orbits(symmetries, std::back_inserter(orbits), CGAL::parameters::random_seed(1));
+  SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(input, symmetries, stats, maps.random_seed(1));
+}
+
 void run_stages(const Mesh& mesh, const Point_set& points)
 {
-  std::vector<SD::Symmetry> symmetries;
-  SD::Detection_statistics stats;
-  const auto np = CGAL::parameters::number_of_samples(60).random_seed(1);
   if(points.empty())
-    SD::detect_symmetries<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(symmetries), np, &stats);
+    run_stages_on<SD::Symmetry<K, Mesh::Face_index> >(mesh, CGAL::parameters::default_values());
   else
-    SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
-        points, std::back_inserter(symmetries),
-        np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()),
-        &stats);
-  std::vector<SD::Orbit> orbits;
-  SD::find_orbits(symmetries, stats, std::back_inserter(orbits), CGAL::parameters::random_seed(1));
-  if(points.empty())
-    SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(mesh, symmetries, stats, CGAL::parameters::random_seed(1));
-  else
-    SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
-        points, symmetries, stats,
-        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
-            .random_seed(1));
+    run_stages_on<SD::Symmetry<K, std::size_t> >(
+        points, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                    .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
 }
 
 } // namespace

@@ -3,7 +3,9 @@
 // surface of revolution, a helix), also under random similarities.
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
 
+#include "results.h"
 #include "scenes.h"
 #include "expect_precondition.h"
 #include "test_util.h"
@@ -22,14 +24,15 @@ namespace {
 
 struct Result
 {
-  std::vector<SD::Orbit> orbits;
-  std::vector<SD::Symmetry> symmetries;
+  std::vector<sd_test::Orbit> orbits;
+  std::vector<sd_test::Symmetry> symmetries;
 };
 
 Result detect(const Mesh& m, unsigned seed = 0)
 {
   Result r;
-  SD::detect_orbits<Par>(m, std::back_inserter(r.orbits), SDP::random_seed(seed), &r.symmetries);
+  SD::detect_symmetries<Par>(m, std::back_inserter(r.symmetries), SDP::random_seed(seed));
+  SD::detect_orbits(r.symmetries, std::back_inserter(r.orbits), SDP::random_seed(seed));
   return r;
 }
 
@@ -56,28 +59,28 @@ const double degree = M_PI / 180.;
 void expect_ring(const Result& r, int n, const Eigen::Vector3d& axis, const Eigen::Vector3d& c)
 {
   ASSERT_FALSE(r.orbits.empty()) << "ring of " << n;
-  const SD::Orbit& o = r.orbits.front();
-  EXPECT_EQ(o.kind, SD::Orbit_kind::rotational);
-  EXPECT_FALSE(o.continuous);
-  EXPECT_EQ(o.order, static_cast<std::size_t>(n));
-  EXPECT_LT(axis_angle(o.axis_direction, axis), degree);
+  const sd_test::Orbit& o = r.orbits.front();
+  EXPECT_EQ(o.kind(), SD::Orbit_kind::rotational);
+  EXPECT_FALSE(o.is_continuous());
+  EXPECT_EQ(o.order(), static_cast<std::size_t>(n));
+  EXPECT_LT(axis_angle(sd_test::axis_direction(o), axis), degree);
   // the axis passes through c: distance of c to the orbit's axis line
-  const Eigen::Vector3d d = o.axis_direction.normalized();
-  const Eigen::Vector3d off = (c - o.axis_point) - (c - o.axis_point).dot(d) * d;
+  const Eigen::Vector3d d = sd_test::axis_direction(o).normalized();
+  const Eigen::Vector3d off = (c - sd_test::axis_point(o)) - (c - sd_test::axis_point(o)).dot(d) * d;
   EXPECT_LT(off.norm(), 0.02 * 4.);
   // the generator is a rotation by 2 pi k / n with gcd(k, n) = 1, and G^n = I
-  const double k = o.angle * n / (2 * M_PI);
+  const double k = o.angle() * n / (2 * M_PI);
   EXPECT_NEAR(k, std::round(k), 0.05);
   EXPECT_EQ(std::gcd(static_cast<int>(std::lround(k)), n), 1);
   Eigen::Matrix4d P = Eigen::Matrix4d::Identity();
   for(int i = 0; i < n; ++i)
-    P = P * o.generators.front();
+    P = P * o.generator_matrices().front();
   EXPECT_LT((P - Eigen::Matrix4d::Identity()).norm(), 1e-6);
   // members are rotations of the ring
-  EXPECT_GE(o.members.size(), 1u);
-  for(std::size_t m : o.members) {
+  EXPECT_GE(o.members().size(), 1u);
+  for(std::size_t m : o.members()) {
     ASSERT_LT(m, r.symmetries.size());
-    EXPECT_TRUE(r.symmetries[m].kind == SD::Symmetry_kind::rotation || r.symmetries[m].kind == SD::Symmetry_kind::screw);
+    EXPECT_TRUE(r.symmetries[m].kind() == SD::Symmetry_kind::rotation || r.symmetries[m].kind() == SD::Symmetry_kind::screw);
   }
 }
 
@@ -166,26 +169,26 @@ TEST(DetectOrbits, RowOfSixAndFourByThreeGrid)
                                                                  sd_test::rigid(rnd.rotation(), Eigen::Vector3d(1, 2, 3))));
   const Result r = detect(row);
   ASSERT_FALSE(r.orbits.empty());
-  EXPECT_EQ(r.orbits.front().kind, SD::Orbit_kind::translational);
-  EXPECT_FALSE(r.orbits.front().continuous);
-  const Eigen::Vector3d found = r.orbits.front().step;
+  EXPECT_EQ(r.orbits.front().kind(), SD::Orbit_kind::translational);
+  EXPECT_FALSE(r.orbits.front().is_continuous());
+  const Eigen::Vector3d found = sd_test::step(r.orbits.front());
   EXPECT_LT(std::min((found - step).norm(), (found + step).norm()), 0.005 * step.norm());
-  EXPECT_EQ(r.orbits.front().order, 6u) << "order counts the instances";
+  EXPECT_EQ(r.orbits.front().order(), 6u) << "order counts the instances";
   EXPECT_EQ(r.orbits.size(), 1u);
 
   const Eigen::Vector3d a(3, 0, 0.3), b(0.5, 3.2, 0);
   const Mesh grid = sd_test::copies(small_blob(), sd_test::grid(a, b, 4, 3, sd_test::rigid(rnd.rotation(), Eigen::Vector3d::Zero())));
   const Result g = detect(grid);
   ASSERT_FALSE(g.orbits.empty());
-  const SD::Orbit& o = g.orbits.front();
-  EXPECT_EQ(o.kind, SD::Orbit_kind::lattice);
-  ASSERT_EQ(o.dimension, 2u);
-  EXPECT_EQ(o.order, 12u) << "order counts the instances";
+  const sd_test::Orbit& o = g.orbits.front();
+  EXPECT_EQ(o.kind(), SD::Orbit_kind::lattice);
+  ASSERT_EQ(o.dimension(), 2u);
+  EXPECT_EQ(o.order(), 12u) << "order counts the instances";
   // the generators span the true lattice: each is an integer combination of
   // (a, b) and vice versa (unimodular change of basis)
   Eigen::Matrix<double, 3, 2> truth, found_basis;
   truth << a, b;
-  found_basis << o.generators[0].topRightCorner<3, 1>(), o.generators[1].topRightCorner<3, 1>();
+  found_basis << o.generator_matrices()[0].topRightCorner<3, 1>(), o.generator_matrices()[1].topRightCorner<3, 1>();
   const Eigen::Matrix2d X = truth.colPivHouseholderQr().solve(found_basis);
   EXPECT_LT((truth * X - found_basis).norm(), 0.01 * a.norm());
   for(int i = 0; i < 2; ++i)
@@ -207,13 +210,13 @@ TEST(DetectOrbits, GearOfEighteenTeethUnderRandomSimilarities)
     const Eigen::Matrix4d F = sd_test::similarity(w, R, t);
     const Result moved = detect(sd_test::transformed(gear, F));
     ASSERT_FALSE(moved.orbits.empty()) << "scale " << w;
-    const SD::Orbit& o = moved.orbits.front();
-    EXPECT_EQ(o.kind, SD::Orbit_kind::rotational) << "scale " << w;
-    EXPECT_EQ(o.order, 18u) << "scale " << w;
-    EXPECT_LT(axis_angle(o.axis_direction, R * Eigen::Vector3d::UnitZ()), degree) << "scale " << w;
+    const sd_test::Orbit& o = moved.orbits.front();
+    EXPECT_EQ(o.kind(), SD::Orbit_kind::rotational) << "scale " << w;
+    EXPECT_EQ(o.order(), 18u) << "scale " << w;
+    EXPECT_LT(axis_angle(sd_test::axis_direction(o), R * Eigen::Vector3d::UnitZ()), degree) << "scale " << w;
     const Eigen::Vector3d c = (F * Eigen::Vector4d(0, 0, 0, 1)).head<3>();
-    const Eigen::Vector3d d = o.axis_direction.normalized();
-    const Eigen::Vector3d off = (c - o.axis_point) - (c - o.axis_point).dot(d) * d;
+    const Eigen::Vector3d d = sd_test::axis_direction(o).normalized();
+    const Eigen::Vector3d off = (c - sd_test::axis_point(o)) - (c - sd_test::axis_point(o)).dot(d) * d;
     EXPECT_LT(off.norm(), 0.01 * w) << "scale " << w;
   }
 }
@@ -226,12 +229,12 @@ TEST(DetectOrbits, SurfaceOfRevolutionIsContinuous)
   for(const Eigen::Matrix4d& F : {Eigen::Matrix4d(Eigen::Matrix4d::Identity()), sd_test::similarity(7., R, Eigen::Vector3d(3, -2, 5))}) {
     const Result r = detect(sd_test::transformed(v, F));
     ASSERT_FALSE(r.orbits.empty());
-    const SD::Orbit& o = r.orbits.front();
-    EXPECT_EQ(o.kind, SD::Orbit_kind::rotational);
-    EXPECT_TRUE(o.continuous);
-    EXPECT_EQ(o.order, 0u);
-    EXPECT_LT(axis_angle(o.axis_direction, F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()), degree);
-    EXPECT_GE(o.members.size(), 3u);
+    const sd_test::Orbit& o = r.orbits.front();
+    EXPECT_EQ(o.kind(), SD::Orbit_kind::rotational);
+    EXPECT_TRUE(o.is_continuous());
+    EXPECT_EQ(o.order(), 0u);
+    EXPECT_LT(axis_angle(sd_test::axis_direction(o), F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()), degree);
+    EXPECT_GE(o.members().size(), 3u);
   }
 }
 
@@ -244,13 +247,13 @@ TEST(DetectOrbits, HelixOfCopies)
                                                                    base_placement(rnd, c, axis)));
   const Result r = detect(helix);
   ASSERT_FALSE(r.orbits.empty());
-  const SD::Orbit& o = r.orbits.front();
-  EXPECT_EQ(o.kind, SD::Orbit_kind::helical);
-  EXPECT_FALSE(o.continuous);
-  EXPECT_NEAR(o.angle, angle, degree);
-  EXPECT_LT(axis_angle(o.axis_direction, axis), degree);
-  EXPECT_NEAR(std::abs(o.step.dot(axis)), pitch, 0.005 * pitch);
-  EXPECT_EQ(o.order, 6u) << "order counts the instances";
+  const sd_test::Orbit& o = r.orbits.front();
+  EXPECT_EQ(o.kind(), SD::Orbit_kind::helical);
+  EXPECT_FALSE(o.is_continuous());
+  EXPECT_NEAR(o.angle(), angle, degree);
+  EXPECT_LT(axis_angle(sd_test::axis_direction(o), axis), degree);
+  EXPECT_NEAR(std::abs(sd_test::step(o).dot(axis)), pitch, 0.005 * pitch);
+  EXPECT_EQ(o.order(), 6u) << "order counts the instances";
 }
 
 TEST(DetectOrbits, RingAndRowSideBySideDoNotMix)
@@ -265,22 +268,22 @@ TEST(DetectOrbits, RingAndRowSideBySideDoNotMix)
   (void)ring_faces;
   const Result r = detect(scene);
   bool ring = false, row = false;
-  for(const SD::Orbit& o : r.orbits) {
-    if(o.kind == SD::Orbit_kind::rotational && o.order == 6)
+  for(const sd_test::Orbit& o : r.orbits) {
+    if(o.kind() == SD::Orbit_kind::rotational && o.order() == 6)
       ring = true;
-    if(o.kind == SD::Orbit_kind::translational && std::abs(std::abs(o.step.y()) - 3.) < 0.015)
+    if(o.kind() == SD::Orbit_kind::translational && std::abs(std::abs(sd_test::step(o).y()) - 3.) < 0.015)
       row = true;
     // no orbit mixes rotations and translations
-    for(std::size_t m : o.members)
-      EXPECT_EQ(r.symmetries[m].kind == SD::Symmetry_kind::translation,
-                r.symmetries[o.members.front()].kind == SD::Symmetry_kind::translation);
+    for(std::size_t m : o.members())
+      EXPECT_EQ(r.symmetries[m].kind() == SD::Symmetry_kind::translation,
+                r.symmetries[o.members().front()].kind() == SD::Symmetry_kind::translation);
   }
   std::string found;
-  for(const SD::Orbit& o : r.orbits)
-    found += SD::to_string(o.kind) + " order " + std::to_string(o.order) + ", ";
-  for(const SD::Symmetry& s : r.symmetries)
-    found += "\n  " + SD::to_string(s.kind) + " " + std::to_string(s.angle * 180 / M_PI) + " deg, votes " +
-             std::to_string(s.votes) + ", rms " + std::to_string(s.rms_error) + ", area " + std::to_string(s.area_rel);
+  for(const sd_test::Orbit& o : r.orbits)
+    found += SD::to_string(o.kind()) + " order " + std::to_string(o.order()) + ", ";
+  for(const sd_test::Symmetry& s : r.symmetries)
+    found += "\n  " + SD::to_string(s.kind()) + " " + std::to_string(s.angle() * 180 / M_PI) + " deg, votes " +
+             std::to_string(s.votes()) + ", rms " + std::to_string(s.rms_error()) + ", area " + std::to_string(s.area_ratio());
   EXPECT_TRUE(ring) << found;
   EXPECT_TRUE(row) << found;
 }
@@ -290,7 +293,7 @@ TEST(DetectOrbits, AsymmetricShapeHasNoOrbit)
   for(unsigned seed : {50u, 51u}) {
     const Result r = detect(sd_test::blob(seed, 160, 80, 80));
     EXPECT_TRUE(r.orbits.empty()) << "seed " << seed << ": " << r.orbits.size() << " orbits, first "
-                                  << (r.orbits.empty() ? "" : SD::to_string(r.orbits.front().kind));
+                                  << (r.orbits.empty() ? "" : SD::to_string(r.orbits.front().kind()));
   }
 }
 
@@ -299,12 +302,15 @@ TEST(DetectOrbits, DeterministicForSeedAndThreads)
   sd_test::Random rnd(77);
   const Eigen::Vector3d axis = rnd.unit_vector(), c = rnd.in_ball(3.);
   const Mesh ring = sd_test::copies(small_blob(), sd_test::powers(sd_test::screw(axis, c, M_PI / 3, 0), 6, base_placement(rnd, c, axis)));
-  std::vector<SD::Orbit> a, b;
-  SD::detect_orbits<Par>(ring, std::back_inserter(a), SDP::random_seed(3));
-  SD::detect_orbits<CGAL::Sequential_tag>(ring, std::back_inserter(b), SDP::random_seed(3));
+  std::vector<sd_test::Symmetry> sa, sb;
+  SD::detect_symmetries<Par>(ring, std::back_inserter(sa), SDP::random_seed(3));
+  SD::detect_symmetries<CGAL::Sequential_tag>(ring, std::back_inserter(sb), SDP::random_seed(3));
+  std::vector<sd_test::Orbit> a, b;
+  SD::detect_orbits(sa, std::back_inserter(a), SDP::random_seed(3));
+  SD::detect_orbits(sb, std::back_inserter(b), SDP::random_seed(3));
   ASSERT_EQ(a.size(), b.size());
   for(std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].generators.front(), b[k].generators.front());
-    EXPECT_EQ(a[k].members, b[k].members);
+    EXPECT_EQ(a[k].generator_matrices().front(), b[k].generator_matrices().front());
+    EXPECT_EQ(a[k].members(), b[k].members());
   }
 }

@@ -9,6 +9,7 @@
 #include "brute_force_group.h"
 #include "expect_precondition.h"
 #include "ground_truth.h"
+#include "results.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -71,9 +72,9 @@ std::vector<Point_with_normal> scan_of(Mesh m)
   return points;
 }
 
-std::vector<SD::Symmetry> detect_points(const std::vector<Point_with_normal>& points)
+std::vector<sd_test::Point_symmetry> detect_points(const std::vector<Point_with_normal>& points)
 {
-  std::vector<SD::Symmetry> found;
+  std::vector<sd_test::Point_symmetry> found;
   SD::detect_symmetries<Par>(points, std::back_inserter(found),
                              SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
                                  .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
@@ -93,24 +94,26 @@ std::vector<Point_with_normal> with_estimated_normals(const Mesh& m)
   return points;
 }
 
-std::vector<Eigen::Matrix4d> matrices_of(const std::vector<SD::Symmetry>& found)
+template <class Symmetry>
+std::vector<Eigen::Matrix4d> matrices_of(const std::vector<Symmetry>& found)
 {
   std::vector<Eigen::Matrix4d> matrices;
-  for(const SD::Symmetry& s : found)
-    matrices.push_back(s.matrix);
+  for(const Symmetry& s : found)
+    matrices.push_back(s.matrix());
   return matrices;
 }
 
-std::vector<SD::Symmetry> detect(const Mesh& m, unsigned seed = 0)
+std::vector<sd_test::Symmetry> detect(const Mesh& m, unsigned seed = 0)
 {
-  std::vector<SD::Symmetry> out;
+  std::vector<sd_test::Symmetry> out;
   SD::detect_symmetries<Par>(m, std::back_inserter(out), SDP::random_seed(seed));
   return out;
 }
 
 // The true symmetries are the most-voted ones, each within `tolerance` of the
 // scene's diagonal (mean point error over the source copy).
-void expect_top_results_are(const std::vector<SD::Symmetry>& found, const Copies_scene& scene, const Eigen::Matrix4d& F,
+template <class Symmetry>
+void expect_top_results_are(const std::vector<Symmetry>& found, const Copies_scene& scene, const Eigen::Matrix4d& F,
                             double tolerance)
 {
   const double diag = diagonal(sd_test::transformed(scene.mesh, F));
@@ -122,20 +125,21 @@ void expect_top_results_are(const std::vector<SD::Symmetry>& found, const Copies
       source.push_back((F * p.homogeneous()).head<3>());
     double best = 1e300;
     for(std::size_t k = 0; k < scene.truth.size(); ++k)
-      best = std::min(best, point_error(found[k].matrix, T, source));
+      best = std::min(best, point_error(found[k].matrix(), T, source));
     EXPECT_LT(best / diag, tolerance) << "true symmetry\n" << T;
   }
 }
 
 // The scale of each true similarity (or its inverse) is that of one of the
 // top results, within 2%.
-void expect_top_scales_are(const std::vector<SD::Symmetry>& found, const Copies_scene& scene, const std::string& where)
+template <class Symmetry>
+void expect_top_scales_are(const std::vector<Symmetry>& found, const Copies_scene& scene, const std::string& where)
 {
   for(const auto& truth : scene.truth) {
     const double w = std::cbrt(truth.first.topLeftCorner<3, 3>().determinant());
     bool seen = false;
     for(std::size_t k = 0; k < scene.truth.size() && k < found.size(); ++k)
-      seen |= std::abs(found[k].scale - w) < 0.02 * w || std::abs(found[k].scale - 1. / w) < 0.02 / w;
+      seen |= std::abs(found[k].scale() - w) < 0.02 * w || std::abs(found[k].scale() - 1. / w) < 0.02 / w;
     EXPECT_TRUE(seen) << "scale " << w << ", " << where;
   }
 }
@@ -153,7 +157,7 @@ TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
     const auto found = detect(sd_test::transformed(scene.mesh, F));
     expect_top_results_are(found, scene, F, 0.005);
     for(std::size_t k = 0; k < 3; ++k)
-      EXPECT_NEAR(found[k].scale, 1., 0.02);
+      EXPECT_NEAR(found[k].scale(), 1., 0.02);
   }
 }
 
@@ -213,11 +217,11 @@ TEST(DetectSymmetries, PointSetOfThreeCopiesUnderRandomSimilarities)
   for(int trial = 0; trial < 3; ++trial) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 3., 100. * 12.);
     const std::vector<Point_with_normal> points = scan_of(sd_test::transformed(scene.mesh, F));
-    const std::vector<SD::Symmetry> found = detect_points(points);
+    const std::vector<sd_test::Point_symmetry> found = detect_points(points);
     expect_top_results_are(found, scene, F, 0.005);
     for(std::size_t k = 0; k < 3 && k < found.size(); ++k) {
-      EXPECT_NEAR(found[k].area_rel, 1. / 3., 0.03);
-      for(std::size_t id : found[k].region_faces)
+      EXPECT_NEAR(found[k].area_ratio(), 1. / 3., 0.03);
+      for(std::size_t id : found[k].region())
         ASSERT_LT(id, points.size());
     }
   }
@@ -256,7 +260,7 @@ TEST(DetectSymmetries, PointSetOfSeparateCopiesWithEstimatedNormals)
     }
     EXPECT_GT(estimated, 0.95 * points.size()) << "trial " << trial;
     EXPECT_GT(agree, 0.99 * estimated) << "trial " << trial;
-    const std::vector<SD::Symmetry> found = detect_points(points);
+    const std::vector<sd_test::Point_symmetry> found = detect_points(points);
     expect_top_results_are(found, scene, F, 0.005);
   }
 }
@@ -267,7 +271,7 @@ TEST(DetectSymmetries, PointSetNeedsValidNormals)
   std::vector<Point_with_normal> points;
   const auto np = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
                       .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
-  std::vector<SD::Symmetry> found;
+  std::vector<sd_test::Point_symmetry> found;
   const auto detect = [&] { SD::detect_symmetries(points, std::back_inserter(found), np); };
   sd_test::expect_precondition(detect, "sample_surface: the point set is empty");
   for(int k = 0; k < 100; ++k)
@@ -281,7 +285,7 @@ TEST(DetectSymmetries, RejectsParametersOutOfRange)
 {
   // before any work: the parameters of the detection and of the group stage
   const Mesh mesh = sd_test::torus(2, 1, 12, 6);
-  std::vector<SD::Symmetry> found;
+  std::vector<sd_test::Symmetry> found;
   for(double ratio : {-0.1, 1.5, std::nan("")})
     sd_test::expect_precondition(
         [&] { SD::detect_symmetries(mesh, std::back_inserter(found), SDP::minimum_area_ratio(ratio)); },
@@ -292,7 +296,7 @@ TEST(DetectSymmetries, RejectsParametersOutOfRange)
   for(double ratio : {0., 1.5})
     sd_test::expect_precondition([&] { SD::find_symmetry_group(mesh, found, stats, SDP::global_area_ratio(ratio)); },
                                  "find_symmetry_group: global_area_ratio must be in (0, 1]");
-  std::vector<SD::Symmetry> one(1);
+  std::vector<sd_test::Symmetry> one(1);
   sd_test::expect_precondition([&] { SD::find_symmetry_group(mesh, one, SD::Detection_statistics()); },
                                "find_symmetry_group: the statistics of detect_symmetries() are needed");
 }
@@ -313,10 +317,10 @@ TEST(DetectSymmetries, MirrorPairIsOneReflection)
     scene.join(mirrored);
     const auto found = detect(scene);
     ASSERT_FALSE(found.empty());
-    EXPECT_EQ(found[0].kind, SD::Symmetry_kind::reflection);
-    EXPECT_GT(std::abs(found[0].plane_normal.dot(n)), std::cos(M_PI / 180.)) << "trial " << trial;
-    EXPECT_NEAR(std::abs(found[0].plane_point.dot(n)), d, 0.01 * diagonal(scene));
-    EXPECT_GT(found[0].area_rel, 0.9);
+    EXPECT_EQ(found[0].kind(), SD::Symmetry_kind::reflection);
+    EXPECT_GT(std::abs(sd_test::plane_normal(found[0]).dot(n)), std::cos(M_PI / 180.)) << "trial " << trial;
+    EXPECT_NEAR(std::abs(sd_test::plane_point(found[0]).dot(n)), d, 0.01 * diagonal(scene));
+    EXPECT_GT(found[0].area_ratio(), 0.9);
   }
 }
 
@@ -334,12 +338,12 @@ TEST(DetectSymmetries, MirrorPlaneNormalToTheLeastPrincipalAxisIsTheTopResult)
     const Mesh moved = sd_test::transformed(shape, F);
     const auto found = detect(moved);
     ASSERT_FALSE(found.empty());
-    EXPECT_EQ(found[0].kind, SD::Symmetry_kind::reflection) << "trial " << trial;
-    EXPECT_GT(std::abs(found[0].plane_normal.dot(R * Eigen::Vector3d::UnitZ())), std::cos(M_PI / 180.)) << "trial " << trial;
-    EXPECT_LT(std::abs((found[0].plane_point - F.topRightCorner<3, 1>()).dot(R * Eigen::Vector3d::UnitZ())),
+    EXPECT_EQ(found[0].kind(), SD::Symmetry_kind::reflection) << "trial " << trial;
+    EXPECT_GT(std::abs(sd_test::plane_normal(found[0]).dot(R * Eigen::Vector3d::UnitZ())), std::cos(M_PI / 180.)) << "trial " << trial;
+    EXPECT_LT(std::abs((sd_test::plane_point(found[0]) - F.topRightCorner<3, 1>()).dot(R * Eigen::Vector3d::UnitZ())),
               0.01 * diagonal(moved));
-    EXPECT_GT(found[0].area_rel, 0.95);
-    EXPECT_GE(found[0].votes, 400u) << "trial " << trial;
+    EXPECT_GT(found[0].area_ratio(), 0.95);
+    EXPECT_GE(found[0].votes(), 400u) << "trial " << trial;
   }
 }
 
@@ -361,8 +365,8 @@ TEST(DetectSymmetries, RingOfEightCopiesGivesTheFourRotations)
   for(int k = 1; k <= 4; ++k) {
     bool seen = false;
     for(std::size_t m = 0; m < std::min<std::size_t>(found.size(), 8); ++m)
-      seen |= found[m].kind == SD::Symmetry_kind::rotation && std::abs(found[m].angle - k * M_PI / 4) < M_PI / 180. &&
-              std::abs(found[m].axis_direction.dot(axis)) > std::cos(M_PI / 180.);
+      seen |= found[m].kind() == SD::Symmetry_kind::rotation && std::abs(found[m].angle() - k * M_PI / 4) < M_PI / 180. &&
+              std::abs(sd_test::axis_direction(found[m]).dot(axis)) > std::cos(M_PI / 180.);
     EXPECT_TRUE(seen) << "rotation by " << 45 * k << " degrees";
   }
 }
@@ -382,13 +386,13 @@ TEST(DetectSymmetries, NecklaceOfThirtyTwoLinksListsItsPairsUnderASimilarity)
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
                                          : sd_test::similarity(trial == 1 ? 30. : 0.05, rnd.rotation(), rnd.in_ball(100.));
     const sd_test::Scene scene = clean.transformed_by(F);
-    const std::vector<SD::Symmetry> found = detect(scene.mesh, 1);
+    const std::vector<sd_test::Symmetry> found = detect(scene.mesh, 1);
     const sd_test::Score score = sd_test::score(matrices_of(found), scene);
     EXPECT_GE(score.recall(), 0.9) << "trial " << trial << ": " << score.found << " of " << score.truths;
     EXPECT_GE(score.precision(), 0.95) << "trial " << trial;
     std::size_t composed = 0;
-    for(const SD::Symmetry& s : found)
-      composed += s.composed ? 1 : 0;
+    for(const sd_test::Symmetry& s : found)
+      composed += s.is_composed() ? 1 : 0;
     EXPECT_GT(composed, found.size() / 2) << "trial " << trial;
   }
 }
@@ -442,28 +446,28 @@ TEST(DetectSymmetries, RealGearFromCgalDataSet)
     const Eigen::Vector3d a = (F.topLeftCorner<3, 3>() * axis).normalized(), o = (F * c.homogeneous()).head<3>();
     const Mesh moved = sd_test::transformed(gear, F);
     const double diag = diagonal(moved);
-    std::vector<SD::Symmetry> found;
+    std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::statistics(&stats));
     bool rotation = false;
     std::size_t global = 0;
-    for(const SD::Symmetry& s : found) {
-      rotation |= s.kind == SD::Symmetry_kind::rotation && std::abs(s.angle - M_PI / 5) < M_PI / 360 &&
-                  std::abs(s.axis_direction.dot(a)) > std::cos(M_PI / 180) &&
-                  (s.axis_point - o).cross(a).norm() < 0.01 * diag && s.area_rel > 0.95;
-      if((s.kind == SD::Symmetry_kind::rotation || s.kind == SD::Symmetry_kind::reflection) && s.area_rel > 0.95) {
+    for(const sd_test::Symmetry& s : found) {
+      rotation |= s.kind() == SD::Symmetry_kind::rotation && std::abs(s.angle() - M_PI / 5) < M_PI / 360 &&
+                  std::abs(sd_test::axis_direction(s).dot(a)) > std::cos(M_PI / 180) &&
+                  (sd_test::axis_point(s) - o).cross(a).norm() < 0.01 * diag && s.area_ratio() > 0.95;
+      if((s.kind() == SD::Symmetry_kind::rotation || s.kind() == SD::Symmetry_kind::reflection) && s.area_ratio() > 0.95) {
         ++global;
-        EXPECT_GT(fraction_mapped(moved, s.matrix), 0.95) << SD::to_string(s.kind) << ", trial " << trial;
+        EXPECT_GT(fraction_mapped(moved, s.matrix()), 0.95) << SD::to_string(s.kind()) << ", trial " << trial;
       }
     }
     EXPECT_TRUE(rotation) << "rotation by 36 degrees, trial " << trial;
     EXPECT_GE(global, 10u) << "trial " << trial;
-    std::vector<SD::Orbit> orbits;
-    SD::find_orbits(found, stats, std::back_inserter(orbits));
+    std::vector<sd_test::Orbit> orbits;
+    SD::detect_orbits(found, std::back_inserter(orbits));
     bool order10 = false;
-    for(const SD::Orbit& orbit : orbits)
-      order10 |= orbit.kind == SD::Orbit_kind::rotational && !orbit.continuous && orbit.order == 10 &&
-                 std::abs(orbit.axis_direction.dot(a)) > std::cos(M_PI / 180);
+    for(const sd_test::Orbit& orbit : orbits)
+      order10 |= orbit.kind() == SD::Orbit_kind::rotational && !orbit.is_continuous() && orbit.order() == 10 &&
+                 std::abs(sd_test::axis_direction(orbit).dot(a)) > std::cos(M_PI / 180);
     EXPECT_TRUE(order10) << "rotational orbit of order 10, trial " << trial;
     // the group closes what the votes found: 10 rotations, 10 two-fold axes,
     // 11 mirror planes, the inversion and the rotoreflections
@@ -471,7 +475,7 @@ TEST(DetectSymmetries, RealGearFromCgalDataSet)
     EXPECT_EQ(group.name, "D10h") << "trial " << trial;
     EXPECT_EQ(group.order, 40u) << "trial " << trial;
     for(const SD::Symmetry_group::Element& e : group.elements)
-      EXPECT_GT(fraction_mapped(moved, e.matrix), 0.95) << SD::to_string(found[e.symmetry].kind) << ", trial " << trial;
+      EXPECT_GT(fraction_mapped(moved, e.matrix), 0.95) << SD::to_string(found[e.symmetry].kind()) << ", trial " << trial;
   }
 }
 
@@ -480,24 +484,24 @@ TEST(DetectSymmetries, AsymmetricShapeHasNoLargeSymmetry)
   // dense bumps: no bare piece of sphere is left to be partially symmetric
   for(unsigned seed : {50u, 51u}) {
     const auto found = detect(sd_test::blob(seed, 160, 80, 80));
-    for(const SD::Symmetry& s : found)
-      EXPECT_LT(s.area_rel, 0.2) << SD::to_string(s.kind) << " votes " << s.votes;
+    for(const sd_test::Symmetry& s : found)
+      EXPECT_LT(s.area_ratio(), 0.2) << SD::to_string(s.kind()) << " votes " << s.votes();
   }
 }
 
 TEST(DetectSymmetries, DeterministicForSeedAndThreads)
 {
   const Copies_scene scene(52, random_placements(53, 3));
-  std::vector<SD::Symmetry> a, b, c;
+  std::vector<sd_test::Symmetry> a, b, c;
   SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(a), SDP::random_seed(7));
   SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(b), SDP::random_seed(7));
   SD::detect_symmetries<CGAL::Sequential_tag>(scene.mesh, std::back_inserter(c), SDP::random_seed(7));
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.size(), c.size());
   for(std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].matrix, b[k].matrix);
-    EXPECT_EQ(a[k].matrix, c[k].matrix);
-    EXPECT_EQ(a[k].region_faces, c[k].region_faces);
+    EXPECT_EQ(a[k].matrix(), b[k].matrix());
+    EXPECT_EQ(a[k].matrix(), c[k].matrix());
+    EXPECT_EQ(a[k].region(), c[k].region());
   }
 }
 
@@ -516,7 +520,7 @@ TEST(DetectSymmetries, CallbackIsAskedInsideTheStagesAndCancelsAtAnyCall)
   auto run = [&](std::size_t refuse_at, std::size_t& calls_after) {
     reported.clear();
     calls_after = 0;
-    std::vector<SD::Symmetry> out;
+    std::vector<sd_test::Symmetry> out;
     SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(out), SDP::callback(std::function<bool(double)>([&](double x) {
       overlapped = overlapped || inside.fetch_add(1) != 0;
       reported.push_back(x);
@@ -640,9 +644,9 @@ std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(c
   for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
-    std::vector<SD::Symmetry> found;
+    std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), SDP::default_values(), &stats);
+    SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), SDP::statistics(&stats));
     out.emplace_back(SD::find_symmetry_group<Par>(scene.mesh, found, stats), F);
   }
   return out;
@@ -664,11 +668,11 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   {
     // the probes follow `random_seed`; the group does not depend on it
     const Mesh ring = sd_test::ring_scene(48, 8).mesh;
-    std::vector<SD::Symmetry> found;
+    std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(ring, std::back_inserter(found), SDP::default_values(), &stats);
+    SD::detect_symmetries<Par>(ring, std::back_inserter(found), SDP::statistics(&stats));
     for(unsigned seed : {1u, 2u}) {
-      std::vector<SD::Symmetry> symmetries = found;
+      std::vector<sd_test::Symmetry> symmetries = found;
       EXPECT_EQ(SD::find_symmetry_group<Par>(ring, symmetries, stats, CGAL::parameters::random_seed(seed)).name, "C8")
           << "seed " << seed;
     }
@@ -726,7 +730,7 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfThreeCopies)
   for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
-    const std::vector<SD::Symmetry> found = detect_points(scan_of(scene.mesh));
+    const std::vector<sd_test::Point_symmetry> found = detect_points(scan_of(scene.mesh));
     const sd_test::Score score = sd_test::score(matrices_of(found), scene);
     EXPECT_GE(score.recall(), 0.9) << "trial " << trial;
     EXPECT_GE(score.precision(), 0.7) << "trial " << trial;
@@ -747,10 +751,10 @@ TEST(DetectSymmetriesUnderNoise, PointSetOfGearHasUnbiasedAngles)
   for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const Eigen::Vector3d axis = F.topLeftCorner<3, 3>().col(2).normalized();
-    const std::vector<SD::Symmetry> found = detect_points(scan_of(noisy.transformed_by(F).mesh));
+    const std::vector<sd_test::Point_symmetry> found = detect_points(scan_of(noisy.transformed_by(F).mesh));
     std::vector<double> errors;
-    for(const SD::Symmetry& s : found) {
-      const Eigen::Matrix3d L = s.matrix.topLeftCorner<3, 3>();
+    for(const sd_test::Point_symmetry& s : found) {
+      const Eigen::Matrix3d L = s.matrix().topLeftCorner<3, 3>();
       const double scale = std::cbrt(L.determinant());
       if(!(scale > 0))
         continue;
@@ -885,9 +889,9 @@ void expect_brute_force_group_is_found(const Mesh& mesh, const std::string& name
                                          : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
     const Eigen::Matrix3d R = F.topLeftCorner<3, 3>() / std::cbrt(F.topLeftCorner<3, 3>().determinant());
     const Mesh moved = sd_test::transformed(mesh, F);
-    std::vector<SD::Symmetry> found;
+    std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+    SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::statistics(&stats));
     const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
     EXPECT_EQ(group.name, name) << "trial " << trial;
     EXPECT_EQ(group.elements.size() + 1, group.order);
@@ -903,7 +907,7 @@ void expect_brute_force_group_is_found(const Mesh& mesh, const std::string& name
     // and every element claimed maps the input onto itself, by the brute force's check
     const sd_test::Brute_force_group_finder check(moved, tolerance);
     for(const SD::Symmetry_group::Element& e : group.elements)
-      EXPECT_TRUE(check.holds(e.matrix)) << SD::to_string(found[e.symmetry].kind) << ", trial " << trial;
+      EXPECT_TRUE(check.holds(e.matrix)) << SD::to_string(found[e.symmetry].kind()) << ", trial " << trial;
   }
 }
 
@@ -967,15 +971,15 @@ TEST(FindSymmetryGroup, CallbackCancelsAtAnyCallAndLeavesTheSymmetries)
   const Mesh mesh = read_cgal_mesh("cheese-box.off"); // Oh: most of its 47 elements are composed
   ASSERT_FALSE(mesh.is_empty());
   SD::Detection_statistics stats;
-  std::vector<SD::Symmetry> detected;
-  SD::detect_symmetries<Par>(mesh, std::back_inserter(detected), CGAL::parameters::random_seed(1), &stats);
-  std::vector<SD::Symmetry> completed = detected;
+  std::vector<sd_test::Symmetry> detected;
+  SD::detect_symmetries<Par>(mesh, std::back_inserter(detected), SDP::statistics(&stats, CGAL::parameters::random_seed(1)));
+  std::vector<sd_test::Symmetry> completed = detected;
   const SD::Symmetry_group expected = SD::find_symmetry_group<Par>(mesh, completed, stats);
   ASSERT_EQ(expected.name, "Oh");
   ASSERT_GT(completed.size(), detected.size());
   std::vector<double> reported;
   const std::size_t never = std::numeric_limits<std::size_t>::max();
-  std::vector<SD::Symmetry> symmetries;
+  std::vector<sd_test::Symmetry> symmetries;
   auto run = [&](std::size_t refuse_at, std::size_t& calls_after) {
     reported.clear();
     calls_after = 0;
@@ -1020,19 +1024,19 @@ TEST(DetectSymmetries, CoarsePolytopesGetExactSymmetries)
       for(auto v : moved.vertices())
         vertices.emplace_back(moved.point(v).x(), moved.point(v).y(), moved.point(v).z());
       std::size_t global = 0;
-      for(const SD::Symmetry& s : detect(moved, 1)) {
-        if(s.area_rel < 0.99)
+      for(const sd_test::Symmetry& s : detect(moved, 1)) {
+        if(s.area_ratio() < 0.99)
           continue;
         ++global;
         double worst = 0;
         for(const Eigen::Vector3d& p : vertices) {
-          const Eigen::Vector3d q = (s.matrix * p.homogeneous()).head<3>();
+          const Eigen::Vector3d q = (s.matrix() * p.homogeneous()).head<3>();
           double nearest = std::numeric_limits<double>::infinity();
           for(const Eigen::Vector3d& w : vertices)
             nearest = (std::min)(nearest, (q - w).norm());
           worst = (std::max)(worst, nearest);
         }
-        EXPECT_LT(worst, 1e-5 * diagonal(moved)) << file << ", " << SD::to_string(s.kind) << ", trial " << trial;
+        EXPECT_LT(worst, 1e-5 * diagonal(moved)) << file << ", " << SD::to_string(s.kind()) << ", trial " << trial;
       }
       EXPECT_GE(global, 1u) << file << ", trial " << trial; // not vacuous
     }
@@ -1084,30 +1088,30 @@ TEST(DetectSymmetries, SimilaritiesAreHeldAtTheirScale)
       const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
                                            : sd_test::similarity(rnd.uniform(0.1, 10.), rnd.rotation(), rnd.in_ball(100.));
       const Mesh moved = sd_test::transformed(*mesh, F);
-      std::vector<SD::Symmetry> found;
+      std::vector<sd_test::Symmetry> found;
       SD::Detection_statistics stats;
-      SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+      SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::statistics(&stats));
       const double tolerance = 1.5 * stats.tolerance;
       const Face_tree tree(faces(moved).first, faces(moved).second, moved);
-      for(const SD::Symmetry& s : found) {
-        if(s.kind != SD::Symmetry_kind::similarity)
+      for(const sd_test::Symmetry& s : found) {
+        if(s.kind() != SD::Symmetry_kind::similarity)
           continue;
-        EXPECT_GE(fraction_of_region_mapped(moved, tree, s.region_faces, s.matrix, tolerance), 0.9) << "trial " << trial;
+        EXPECT_GE(fraction_of_region_mapped(moved, tree, sd_test::region_indices(s), s.matrix(), tolerance), 0.9) << "trial " << trial;
         std::vector<Eigen::Vector3d> image;
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
-        for(std::size_t f : s.region_faces) {
+        for(std::size_t f : s.region()) {
           const auto& p = moved.point(target(halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)), moved), moved));
-          image.push_back((s.matrix * Eigen::Vector3d(p.x(), p.y(), p.z()).homogeneous()).head<3>());
-          g += image.back() / s.region_faces.size();
+          image.push_back((s.matrix() * Eigen::Vector3d(p.x(), p.y(), p.z()).homogeneous()).head<3>());
+          g += image.back() / s.region().size();
         }
         double r2 = 0;
         for(const Eigen::Vector3d& q : image)
           r2 += (q - g).squaredNorm() / image.size();
         // x -> k (x - g) + g after s, which moves the image by 4 tolerances (RMS)
         for(double k : {1 - 4 * tolerance / std::sqrt(r2), 1 + 4 * tolerance / std::sqrt(r2)}) {
-          const Eigen::Matrix4d rescaled = sd_test::similarity(k, Eigen::Matrix3d::Identity(), (1 - k) / k * g) * s.matrix;
-          EXPECT_LT(fraction_of_region_mapped(moved, tree, s.region_faces, rescaled, tolerance), 0.5)
-              << "trial " << trial << ": a similarity of scale " << s.scale << " holds at " << k << " times it";
+          const Eigen::Matrix4d rescaled = sd_test::similarity(k, Eigen::Matrix3d::Identity(), (1 - k) / k * g) * s.matrix();
+          EXPECT_LT(fraction_of_region_mapped(moved, tree, sd_test::region_indices(s), rescaled, tolerance), 0.5)
+              << "trial " << trial << ": a similarity of scale " << s.scale() << " holds at " << k << " times it";
         }
         held += mesh == &copies.mesh ? 1 : 0;
       }
@@ -1180,21 +1184,21 @@ TEST(DetectSymmetries, SurfacesOfRevolutionHaveContinuousGroups)
       const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
                                            : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
       const Mesh moved = sd_test::transformed(c.first, F);
-      std::vector<SD::Symmetry> found;
+      std::vector<sd_test::Symmetry> found;
       SD::Detection_statistics stats;
-      SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::default_values(), &stats);
+      SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::statistics(&stats));
       const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
       EXPECT_EQ(group.name, c.second) << "trial " << trial;
       EXPECT_TRUE(group.continuous) << "trial " << trial;
       const Eigen::Vector3d axis = (F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()).normalized();
       for(const SD::Symmetry_group::Element& e : group.elements) {
-        const SD::Symmetry& s = found[e.symmetry];
-        if(s.has_plane) { // vertical, or (the torus) horizontal
-          EXPECT_TRUE(std::abs(s.plane_normal.dot(axis)) < 0.01 || std::abs(s.plane_normal.dot(axis)) > 0.9999)
+        const sd_test::Symmetry& s = found[e.symmetry];
+        if(s.plane()) { // vertical, or (the torus) horizontal
+          EXPECT_TRUE(std::abs(sd_test::plane_normal(s).dot(axis)) < 0.01 || std::abs(sd_test::plane_normal(s).dot(axis)) > 0.9999)
               << c.second << ", trial " << trial;
         }
-        if(s.has_axis && s.kind == SD::Symmetry_kind::rotation && s.angle < M_PI - 0.01) {
-          EXPECT_GT(std::abs(s.axis_direction.dot(axis)), 0.9999) << c.second << ", trial " << trial;
+        if(s.axis() && s.kind() == SD::Symmetry_kind::rotation && s.angle() < M_PI - 0.01) {
+          EXPECT_GT(std::abs(sd_test::axis_direction(s).dot(axis)), 0.9999) << c.second << ", trial " << trial;
         }
       }
     }

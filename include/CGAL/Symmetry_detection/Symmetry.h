@@ -4,149 +4,182 @@
 #ifndef CGAL_SYMMETRY_DETECTION_SYMMETRY_H
 #define CGAL_SYMMETRY_DETECTION_SYMMETRY_H
 
-#include <CGAL/Symmetry_detection/internal/lie_algebra.h>
-#include <CGAL/number_type_config.h>
+#include <CGAL/Symmetry_detection/Detection_statistics.h>
+#include <CGAL/Symmetry_detection/Symmetry_kind.h>
+#include <CGAL/Symmetry_detection/Symmetry_traits_3.h>
+#include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
-#include <cmath>
 #include <cstddef>
-#include <string>
+#include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Symmetry_detection {
 
-/*!
-\ingroup PkgSymmetryDetectionRef
-
-The kinds of symmetry, by the geometry of the transformation.
-*/
-enum class Symmetry_kind
-{
-  reflection,       ///< through a plane
-  rotation,         ///< about an axis
-  translation,      ///< by a vector
-  screw,            ///< rotation about an axis and translation along it
-  glide_reflection, ///< reflection and translation parallel to the plane
-  rotoreflection,   ///< rotation about an axis and reflection through the plane orthogonal to it
-  point_reflection, ///< through a point
-  similarity        ///< a uniform scale other than 1 (with a rotation or reflection)
-};
-
-/// returns the name used in the JSON output ("reflection", "rotation", ...).
-inline std::string to_string(Symmetry_kind kind)
-{
-  switch(kind) {
-  case Symmetry_kind::reflection: return "reflection";
-  case Symmetry_kind::rotation: return "rotation";
-  case Symmetry_kind::translation: return "translation";
-  case Symmetry_kind::screw: return "screw";
-  case Symmetry_kind::glide_reflection: return "glide_reflection";
-  case Symmetry_kind::rotoreflection: return "rotoreflection";
-  case Symmetry_kind::point_reflection: return "point_reflection";
-  default: return "similarity";
-  }
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+struct Symmetry_access;
 }
+/// \endcond
 
 /*!
 \ingroup PkgSymmetryDetectionRef
 
-\brief A detected symmetry: a transformation that maps a region of the input onto another part of it.
+\brief A detected symmetry: a transformation that maps a region of the input
+onto another part of it, in the input's own units and the kernel's types.
+
+Objects of this class are made by `detect_symmetries()` and
+`find_symmetry_group()`; each remembers what its detection measured
+(`detection()`), which `detect_orbits()` reads.
+
+\tparam GeomTraits a model of `Kernel`: the kernel of the input's points
+\tparam FaceDescriptor what a region is made of: the face descriptor of a
+mesh, `CGAL::Point_set_3::Index` for a `CGAL::Point_set_3`, and
+`std::size_t` (positions in the range) for another point range
 */
-struct Symmetry
+template <class GeomTraits, class FaceDescriptor>
+class Symmetry
 {
-  Symmetry_kind kind = Symmetry_kind::similarity; ///< its kind
-  /// the 4x4 matrix acting on homogeneous points of the input: \f$ q = A\,[p; 1] \f$
-  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
-  /// log-vector \f$ (\omega, u, s) \f$ of `matrix` in the input's units (for an
-  /// orientation-reversing `matrix`, of `Detection_statistics::reference_reflection * matrix`)
-  Eigen::Matrix<double, 7, 1> log = Eigen::Matrix<double, 7, 1>::Zero();
-  double scale = 1;            ///< the uniform scale of `matrix`
-  std::size_t votes = 0;       ///< votes of its cluster (both orientations)
-  std::vector<std::size_t> region_faces; ///< indices of the faces where it holds
-  double region_area = 0;      ///< area of the region
-  double area_rel = 0;         ///< region area over the total area
-  double rms_error = 0;        ///< RMS distance from the mapped region to the surface (the denoised one where the noise sets the tolerance, \ref SD_noise)
-  double rms_error_rel = 0;    ///< `rms_error` over the bounding-box diagonal
-  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();     ///< rotations, screws, rotoreflections
-  Eigen::Vector3d axis_direction = Eigen::Vector3d::Zero(); ///< unit; rotations, screws, rotoreflections
-  double angle = 0;            ///< rotation angle in radians, in \f$ [0, \pi] \f$
-  Eigen::Vector3d plane_point = Eigen::Vector3d::Zero();    ///< reflections and glide reflections
-  Eigen::Vector3d plane_normal = Eigen::Vector3d::Zero();   ///< unit
-  /// translations: the vector; screws and glide reflections: the translation along the axis or plane;
-  /// point reflections: the centre
-  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
-  bool has_axis = false;  ///< whether the axis fields apply
-  bool has_plane = false; ///< whether the plane fields apply
-  /// whether a product of other symmetries (`detect_symmetries()`, through the parts they share;
-  /// `find_symmetry_group()`, also from a principal axis of the inertia) found it, not the votes
-  bool composed = false;
+public:
+  /// \name Types
+  /// @{
+  typedef GeomTraits Geom_traits;        ///< the kernel
+  typedef FaceDescriptor Face_descriptor; ///< an element of a region (a face, or a point)
+  typedef typename GeomTraits::Point_3 Point_3;   ///< point type
+  typedef typename GeomTraits::Vector_3 Vector_3; ///< vector type
+  typedef typename GeomTraits::Plane_3 Plane_3;   ///< plane type
+  typedef typename GeomTraits::Line_3 Line_3;     ///< line type
+  typedef typename GeomTraits::Aff_transformation_3 Aff_transformation_3; ///< transformation type
+  typedef Eigen::Matrix4d Matrix_4;               ///< a homogeneous 4x4 matrix (acting on column vectors)
+  typedef Eigen::Matrix<double, 7, 1> Log_vector; ///< a point \f$ (\omega, u, s) \f$ of the Lie algebra sim(3)
+  /// @}
+
+  /// \name Transformation
+  /// @{
+
+  /// its kind
+  Symmetry_kind kind() const { return m_record.kind; }
+  /// the transformation: a point \f$ p \f$ of the region maps to \f$ q = A(p) \f$ on the surface
+  Aff_transformation_3 transformation() const { return Traits::to_aff_transformation(m_record.matrix); }
+  /// the transformation as a 4x4 matrix acting on homogeneous points: \f$ q = A\,[p; 1] \f$
+  const Matrix_4& matrix() const { return m_record.matrix; }
+  /// the log-vector \f$ (\omega, u, s) \f$ of `matrix()` (`Sim3_log_map`), in the input's units; for an
+  /// orientation-reversing symmetry, that of `reference_reflection() * matrix()`
+  const Log_vector& log_vector() const { return m_record.log; }
+  /// the reflection whose product with an orientation-reversing `matrix()` is the one `log_vector()` is taken of
+  /// (the mirror of the detection's mirrored copy, `Transformation_cloud::mirror`)
+  const Matrix_4& reference_reflection() const { return detection().reference_reflection; }
+  /// its uniform scale (1 for a rigid motion)
+  double scale() const { return m_record.scale; }
+  /// the rotation angle in radians, in \f$ [0, \pi] \f$ (0 for translations and reflections)
+  double angle() const { return m_record.angle; }
+  /// the mirror plane of a reflection or glide reflection
+  std::optional<Plane_3> plane() const
+  {
+    if(!m_record.has_plane)
+      return std::nullopt;
+    return Plane_3(Traits::to_point(m_record.plane_point), Traits::to_vector(m_record.plane_normal));
+  }
+  /// the axis of a rotation, screw, rotoreflection (or similarity with a rotation), oriented by its unit direction
+  std::optional<Line_3> axis() const
+  {
+    if(!m_record.has_axis)
+      return std::nullopt;
+    return Line_3(Traits::to_point(m_record.axis_point), Traits::to_vector(m_record.axis_direction));
+  }
+  /// translations: the vector; screws and glide reflections: the translation along the axis or the
+  /// plane; the null vector otherwise
+  Vector_3 translation() const
+  {
+    return Traits::to_vector(m_record.kind == Symmetry_kind::point_reflection ? Eigen::Vector3d::Zero()
+                                                                              : m_record.vector);
+  }
+  /// the centre of a point reflection
+  std::optional<Point_3> center() const
+  {
+    if(m_record.kind != Symmetry_kind::point_reflection)
+      return std::nullopt;
+    return Traits::to_point(m_record.vector);
+  }
+  /// @}
+
+  /// \name Support
+  /// @{
+
+  /// votes of its cluster (both orientations; 0 if `is_composed()`)
+  std::size_t votes() const { return m_record.votes; }
+  /// the faces (points) where it holds: those it maps onto the surface within the detection's tolerance
+  const std::vector<Face_descriptor>& region() const { return m_region; }
+  /// the area of the region (of the points' disks, for a point set)
+  double region_area() const { return m_record.region_area; }
+  /// the region's area over the total area
+  double area_ratio() const { return m_record.area_rel; }
+  /// RMS distance from the mapped region to the surface, in the input's units (to the denoised
+  /// surface where the noise sets the tolerance, \ref SD_noise)
+  double rms_error() const { return m_record.rms_error; }
+  /// `rms_error()` over the diagonal of the input's bounding box
+  double rms_error_ratio() const { return m_record.rms_error_rel; }
+  /// whether a product of other symmetries found it, not the votes (`detect_symmetries()`, through
+  /// the parts they share; `find_symmetry_group()`, also from a principal axis of the inertia)
+  bool is_composed() const { return m_record.composed; }
+  /// what its detection measured (`detect_symmetries()`'s statistics)
+  const Detection_statistics& detection() const { return *m_detection; }
+  /// @}
+
+private:
+  typedef Symmetry_traits_3<GeomTraits> Traits;
+  friend struct internal::Symmetry_access;
+
+  internal::Symmetry_record m_record;
+  std::vector<Face_descriptor> m_region;
+  std::shared_ptr<const Detection_statistics> m_detection = std::make_shared<Detection_statistics>();
 };
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// Fills kind, scale, angle, axis, plane and vector of `s` from s.matrix.
-// `length` is the input's scale: translations below 1e-3 length are zero.
-inline void classify(Symmetry& s, double length)
+// What the stages read of, and write into, a public Symmetry.
+struct Symmetry_access
 {
-  const Matrix3 L = s.matrix.topLeftCorner<3, 3>();
-  const Vector3 b = s.matrix.topRightCorner<3, 1>();
-  const double det = L.determinant();
-  const double w = std::cbrt(std::abs(det));
-  s.scale = w;
-  const Matrix3 Q = L / w;
-  const double small_length = 1e-2 * length, small_angle = 2e-2;
-  const bool scaled = std::abs(std::log(w)) > 1e-2;
-  auto fixed_point = [&](const Matrix3& I_minus_Q, const Vector3& rhs) {
-    Eigen::JacobiSVD<Matrix3> svd(I_minus_Q, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    svd.setThreshold(1e-6);
-    return Vector3(svd.solve(rhs));
-  };
-  if(det > 0) {
-    const Vector3 omega = so3_log(Q);
-    s.angle = omega.norm();
-    if(s.angle > small_angle) {
-      s.axis_direction = omega / s.angle;
-      const double along = b.dot(s.axis_direction);
-      s.axis_point = fixed_point(Matrix3::Identity() - L, b - along * s.axis_direction);
-      s.vector = along * s.axis_direction;
-      s.has_axis = true;
-      s.kind = scaled ? Symmetry_kind::similarity
-                      : (std::abs(along) < small_length ? Symmetry_kind::rotation : Symmetry_kind::screw);
-    } else {
-      s.vector = b;
-      s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::translation;
-    }
-    return;
+  template <class K, class F>
+  static const Symmetry_record& record(const Symmetry<K, F>& s)
+  {
+    return s.m_record;
   }
-  // orientation reversing: Q = -S with S a rotation by psi about m
-  const Vector3 omega = so3_log(Matrix3(-Q));
-  const double psi = omega.norm();
-  if(psi < small_angle) { // Q = -I
-    s.vector = fixed_point(Matrix3::Identity() - L, b);
-    s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::point_reflection;
-    return;
+  template <class K, class F>
+  static const std::shared_ptr<const Detection_statistics>& detection(const Symmetry<K, F>& s)
+  {
+    return s.m_detection;
   }
-  const Vector3 m = omega / psi;
-  if(CGAL_PI - psi < small_angle) { // a reflection through the plane orthogonal to m
-    const double bn = b.dot(m);
-    const Vector3 tangential = b - bn * m;
-    s.plane_normal = m;
-    s.plane_point = 0.5 * bn * m;
-    s.vector = tangential;
-    s.has_plane = true;
-    s.kind = scaled ? Symmetry_kind::similarity
-                    : (tangential.norm() < small_length ? Symmetry_kind::reflection : Symmetry_kind::glide_reflection);
-    return;
+  // `element(i)` is the descriptor of the i-th face (point) of the input
+  template <class K, class F, class ElementOf>
+  static Symmetry<K, F> make(Symmetry_record&& record, const ElementOf& element,
+                             const std::shared_ptr<const Detection_statistics>& detection)
+  {
+    Symmetry<K, F> s;
+    s.m_region.reserve(record.region_faces.size());
+    for(std::size_t i : record.region_faces)
+      s.m_region.push_back(element(i));
+    s.m_record = std::move(record);
+    s.m_record.region_faces = std::vector<std::size_t>(); // (the descriptors stand for them)
+    s.m_detection = detection;
+    return s;
   }
-  s.axis_direction = m;
-  s.angle = CGAL_PI - psi;
-  s.axis_point = fixed_point(Matrix3::Identity() - L, b);
-  s.has_axis = true;
-  s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::rotoreflection;
+};
+
+// The records of `symmetries`, in their order.
+template <class K, class F>
+std::vector<Symmetry_record> records_of(const std::vector<Symmetry<K, F> >& symmetries)
+{
+  std::vector<Symmetry_record> records;
+  records.reserve(symmetries.size());
+  for(const Symmetry<K, F>& s : symmetries)
+    records.push_back(Symmetry_access::record(s));
+  return records;
 }
 
 } // namespace internal

@@ -6,7 +6,9 @@
 
 #include <CGAL/Symmetry_detection/Orbit.h>
 #include <CGAL/Symmetry_detection/Orbit_ransac.h>
-#include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/parameters.h>
+#include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
 #include <CGAL/Symmetry_detection/internal/orbit_lattice.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
 
@@ -18,20 +20,71 @@
 namespace CGAL {
 namespace Symmetry_detection {
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The orbits among `symmetries`, by decreasing votes, as detect_orbits()
+// documents it; `statistics` are those of their detection.
+inline std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmetries,
+                                             const Detection_statistics& statistics, unsigned int seed)
+{
+  Orbit_fitter fitter(symmetries, statistics.normalization, statistics.tolerance);
+  if(fitter.candidates().empty())
+    return std::vector<Orbit_record>();
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(statistics.kernel_size > 0,
+      "detect_orbits: the symmetries have no detection (no kernel size: use those of detect_symmetries())");
+  const double sigma = statistics.kernel_size;
+  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma, parameters::defaults::clustering_epsilon);
+  // one RANSAC per kind of symmetry: a translation is near every line of
+  // rotations at a small coefficient (a tiny rotation about a far axis), so
+  // kinds must not mix; only translations make lattices (k = 2, 3)
+  std::vector<Orbit_record> orbits;
+  // (rotations and screws go together: a rotation refined on a coarse mesh
+  // may slide a little along its axis, and the fit decides which it is)
+  const Symmetry_kind kinds[] = {Symmetry_kind::rotation, Symmetry_kind::translation, Symmetry_kind::similarity};
+  for(Symmetry_kind kind : kinds) {
+    std::vector<std::size_t> group;
+    std::vector<typename Orbit_ransac<>::Log_vector> logs;
+    std::vector<double> weights;
+    for(std::size_t i = 0; i < fitter.candidates().size(); ++i)
+      if(orbit_group(symmetries[fitter.candidates()[i]].kind) == kind) {
+        group.push_back(i);
+        logs.push_back(fitter.logs()[i]);
+        weights.push_back(fitter.weights()[i]);
+      }
+    const Orbit_ransac<> ransac(metric, 9. * sigma * sigma, kind == Symmetry_kind::translation ? 3 : 1, seed);
+    std::vector<Orbit_ransac<>::Subspace> subspaces;
+    ransac.detect(logs, weights, std::back_inserter(subspaces));
+    for(auto& subspace : subspaces) {
+      for(std::size_t& i : subspace.inliers)
+        i = group[i];
+      Orbit_record orbit;
+      if(fitter.fit(subspace.basis, subspace.inliers, subspace.coefficients, metric, 9. * sigma * sigma, orbit))
+        orbits.push_back(std::move(orbit));
+    }
+  }
+  std::stable_sort(orbits.begin(), orbits.end(),
+                   [](const Orbit_record& a, const Orbit_record& b) { return a.votes > b.votes; });
+  return orbits;
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
 \ingroup PkgSymmetryDetectionRef
 
-finds the orbits among detected symmetries: sets of symmetries that are the
+finds the orbits among the symmetries of one detection: sets of symmetries that are the
 powers, or integer combinations, of one to three commuting generators
 (Shi et al. 2016, Sec. 5.2 and 6.6).
 
 The orientation-preserving symmetries are mapped to the transformation
-domain, in the normalised coordinates of the detection (`statistics`), where
+domain, in the normalised coordinates of the detection (`Detection_statistics::normalization`), where
 an orbit is a linear subspace; `Orbit_ransac` partitions them into subspaces,
 one kind of symmetry at a time (rotations and screws, translations,
 similarities: a translation is close to any line of rotations at a small
 coefficient, as a tiny rotation about a far axis, so kinds must not mix),
-with inliers within three kernel sizes (`statistics.kernel_size`, the
+with inliers within three kernel sizes (`Detection_statistics::kernel_size`, the
 clustering's automatic calibration), each symmetry weighted by its votes.
 Each subspace is then fitted with a lattice:
 - a line of rotations about one axis: the order \f$ n \f$ is the smallest
@@ -59,105 +112,39 @@ The powers of a discrete generator then also claim the symmetries that are
 off the line only because the logarithm wraps at \f$ \pi \f$ (a helix of
 copies). A single rotation of order 2 is no orbit.
 
-\tparam OutputIterator an output iterator accepting `Orbit`
+\tparam GeomTraits the kernel of the symmetries
+\tparam FaceDescriptor the elements of their regions
+\tparam OutputIterator an output iterator accepting `Orbit<GeomTraits>`
 
-\param symmetries the output of `detect_symmetries()`, in its order
-\param statistics what `detect_symmetries()` measured (its normalisation and kernel size)
-\param out where the orbits go, by decreasing votes; `Orbit::members` index `symmetries`
+\param symmetries the output of one `detect_symmetries()` (and possibly `find_symmetry_group()`), in its order
+\param out where the orbits go, by decreasing votes; `Orbit::members()` index `symmetries`
 \param np optional named parameters among:
 \cgalNamedParamsBegin
 \cgalParam{`random_seed`, seed of the RANSAC hypotheses (used only when they are too many to try all), `unsigned int`, 0}
 \cgalNamedParamsEnd
 
-\pre if there are symmetries, `statistics` are those of their detection (a
-positive kernel size).
+\pre the symmetries come from one detection (they share its `Symmetry::detection()`).
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
 */
-template <class OutputIterator, class NamedParameters = CGAL::parameters::Default_named_parameters>
-OutputIterator find_orbits(const std::vector<Symmetry>& symmetries, const Detection_statistics& statistics,
-                           OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
+template <class GeomTraits, class FaceDescriptor, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+OutputIterator detect_orbits(const std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries, OutputIterator out,
+                             const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  internal::Orbit_fitter fitter(symmetries, statistics.normalization, statistics.tolerance);
-  if(fitter.candidates().empty())
+  if(symmetries.empty())
     return out;
-  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(statistics.kernel_size > 0,
-      "find_orbits: the statistics have no kernel size (use those of detect_symmetries())");
-  const double sigma = statistics.kernel_size;
-  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma, parameters::defaults::clustering_epsilon);
-  // one RANSAC per kind of symmetry: a translation is near every line of
-  // rotations at a small coefficient (a tiny rotation about a far axis), so
-  // kinds must not mix; only translations make lattices (k = 2, 3)
-  std::vector<Orbit> orbits;
-  // (rotations and screws go together: a rotation refined on a coarse mesh
-  // may slide a little along its axis, and the fit decides which it is)
-  const Symmetry_kind kinds[] = {Symmetry_kind::rotation, Symmetry_kind::translation, Symmetry_kind::similarity};
-  for(Symmetry_kind kind : kinds) {
-    std::vector<std::size_t> group;
-    std::vector<typename Orbit_ransac<>::Log_vector> logs;
-    std::vector<double> weights;
-    for(std::size_t i = 0; i < fitter.candidates().size(); ++i)
-      if(internal::orbit_group(symmetries[fitter.candidates()[i]].kind) == kind) {
-        group.push_back(i);
-        logs.push_back(fitter.logs()[i]);
-        weights.push_back(fitter.weights()[i]);
-      }
-    const Orbit_ransac<> ransac(metric, 9. * sigma * sigma, kind == Symmetry_kind::translation ? 3 : 1, seed);
-    std::vector<Orbit_ransac<>::Subspace> subspaces;
-    ransac.detect(logs, weights, std::back_inserter(subspaces));
-    for(auto& subspace : subspaces) {
-      for(std::size_t& i : subspace.inliers)
-        i = group[i];
-      Orbit orbit;
-      if(fitter.fit(subspace.basis, subspace.inliers, subspace.coefficients, metric, 9. * sigma * sigma, orbit))
-        orbits.push_back(std::move(orbit));
-    }
-  }
-  std::stable_sort(orbits.begin(), orbits.end(), [](const Orbit& a, const Orbit& b) { return a.votes > b.votes; });
-  for(Orbit& o : orbits)
-    *out++ = std::move(o);
-  return out;
-}
-
-/*!
-\ingroup PkgSymmetryDetectionRef
-
-detects the orbits of the triangle mesh `mesh`, or of a point set with
-oriented normals (a range, with `point_map` and `normal_map` in `np`):
-`detect_symmetries()`, then `find_orbits()` on its result.
-
-\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
-`CGAL::Parallel_if_available_tag`; the result does not depend on it.
-\tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles, or a point range
-\tparam OutputIterator an output iterator accepting `Orbit`
-
-\param mesh the input (mesh or points)
-\param out where the orbits go
-\param np the named parameters of `detect_symmetries()` and `find_orbits()`
-\param symmetries if not null, receives the symmetries that `Orbit::members` index
-\param statistics if not null, receives what `detect_symmetries()` measured
-
-\pre the preconditions of `detect_symmetries()`.
-\throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
-precondition failure in a debug build (see \ref SD_invalid_input).
-*/
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class OutputIterator,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
-OutputIterator detect_orbits(const PolygonMesh& mesh, OutputIterator out,
-                             const NamedParameters& np = CGAL::parameters::default_values(),
-                             std::vector<Symmetry>* symmetries = nullptr, Detection_statistics* statistics = nullptr)
-{
-  std::vector<Symmetry> found;
-  Detection_statistics stats;
-  detect_symmetries<ConcurrencyTag>(mesh, std::back_inserter(found), np, &stats);
-  out = find_orbits(found, stats, out, np);
-  if(symmetries)
-    *symmetries = std::move(found);
-  if(statistics)
-    *statistics = stats;
+  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  for(const auto& s : symmetries)
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(
+        internal::Symmetry_access::detection(s) == internal::Symmetry_access::detection(symmetries.front()),
+        "detect_orbits: the symmetries come from different detections");
+  std::vector<internal::Orbit_record> orbits =
+      internal::find_orbits(internal::records_of(symmetries), symmetries.front().detection(), seed);
+  for(internal::Orbit_record& o : orbits)
+    *out++ = Orbit<GeomTraits>(std::move(o));
   return out;
 }
 

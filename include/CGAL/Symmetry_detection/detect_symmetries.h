@@ -28,33 +28,6 @@
 namespace CGAL {
 namespace Symmetry_detection {
 
-/*!
-\ingroup PkgSymmetryDetectionRef
-
-\brief What `detect_symmetries()` measured on the way, for reports.
-*/
-struct Detection_statistics
-{
-  std::size_t samples = 0;         ///< samples kept after pruning, corner samples included
-  std::size_t corner_samples = 0;  ///< samples at corners of sharp edges (`Sample_set::corners`)
-  std::size_t pairs = 0;           ///< frame alignments tried
-  std::size_t transformations = 0; ///< votes in the cloud
-  std::size_t clusters = 0;        ///< modes found by mean shift
-  double kernel_size = 0;          ///< mean-shift \f$ \sigma \f$ (normalised units)
-  double scale = 0;                ///< the input's invariant length scale
-  double noise_level = 0;          ///< the input's noise level (`Sample_set::Noise::level`, input units)
-  std::size_t number_of_neighbors = 0; ///< points in each jet fit (`Sample_set::Noise::number_of_neighbors`)
-  double tolerance = 0;            ///< distance to the surface within which a point counts as mapped (input units)
-  double bbox_diagonal = 0;        ///< diagonal of the input's bounding box
-  double timings_ms[4] = {0, 0, 0, 0}; ///< sampling, pairing, clustering, extraction
-  /// the reference reflection of the mirrored copy (`Transformation_cloud::mirror`): the
-  /// `log` of an orientation-reversing `Symmetry` is that of `reference_reflection * matrix`
-  Eigen::Matrix4d reference_reflection = Eigen::Matrix4d::Identity();
-  /// the similarity to the normalised coordinates the votes live in
-  /// (`Transformation_cloud::normalization`): centroid at the origin, invariant scale 1
-  Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
-};
-
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
@@ -86,7 +59,7 @@ inline double normal_smoothing_radius(double noise_level) { return 10. * noise_l
 // documents it; sets the tolerance and the diagonal of `stats`. Empty when
 // `progress` says the work is cancelled (checked before each mode).
 template <class ConcurrencyTag, class Surface, class NamedParameters>
-std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& samples, const Transformation_cloud& cloud,
+std::vector<Symmetry_record> extract_modes(const Surface& surface, const Sample_set& samples, const Transformation_cloud& cloud,
                                     const std::vector<Cluster>& clusters, const Adjoint_invariant_metric<>& metric,
                                     const NamedParameters& np, Progress& progress, Detection_statistics& stats)
 {
@@ -119,7 +92,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
   // noise the weak motions (the tilt of a gear's axis) take more steps to
   // settle: 5 left the gear at 1 mean edge of noise 1-4% of its diagonal off.
   const int refinement_steps = noisy ? 10 : 5;
-  auto extract = [&](const Cluster& cluster, Symmetry& s) {
+  auto extract = [&](const Cluster& cluster, Symmetry_record& s) {
     Eigen::Matrix4d T = transformation_of(cluster);
     std::vector<std::size_t> seeds;
     for(std::size_t id : cluster.members) {
@@ -147,9 +120,9 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
   };
   // a duplicate (the same transformation or its inverse) adds its votes to
   // the one found first; the better extraction (larger region) stays
-  std::vector<Symmetry> found;
-  auto merge = [&](Symmetry&& s) {
-    for(Symmetry& k : found)
+  std::vector<Symmetry_record> found;
+  auto merge = [&](Symmetry_record&& s) {
+    for(Symmetry_record& k : found)
       if(context.same(k.matrix, s.matrix)) {
         const std::size_t votes = k.votes + s.votes;
         if(s.region_area > k.region_area)
@@ -193,7 +166,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
       if(!explained)
         picked.push_back(next);
     }
-    std::vector<Symmetry> candidates(picked.size());
+    std::vector<Symmetry_record> candidates(picked.size());
     std::vector<char> kept(picked.size(), 0);
     std::vector<std::size_t> slots(picked.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
@@ -261,7 +234,7 @@ std::vector<Symmetry> extract_modes(const Surface& surface, const Sample_set& sa
   }
   // the floor may have dropped since a symmetry was kept
   if(noisy)
-    found.erase(std::remove_if(found.begin(), found.end(), [&](const Symmetry& s) { return s.rms_error > 1.4 * floor; }),
+    found.erase(std::remove_if(found.begin(), found.end(), [&](const Symmetry_record& s) { return s.rms_error > 1.4 * floor; }),
                 found.end());
   if(cancelled || progress.cancelled())
     found.clear();
@@ -275,20 +248,20 @@ constexpr std::size_t maximum_extraction_cells = 65536;
 // extract_modes() on `surface`, or on cells of it whose regions are then
 // resolved to its elements (Surface_cells::resolve(), at the tolerance)
 template <class ConcurrencyTag, class Surface, class NamedParameters>
-std::vector<Symmetry> extract_symmetries(const Surface& surface, const Sample_set& samples,
+std::vector<Symmetry_record> extract_symmetries(const Surface& surface, const Sample_set& samples,
                                          const Transformation_cloud& cloud, const std::vector<Cluster>& clusters,
                                          const Adjoint_invariant_metric<>& metric, const NamedParameters& np,
                                          Progress& progress, Detection_statistics& stats)
 {
   if(progress.cancelled()) // (`surface` may be incomplete)
-    return std::vector<Symmetry>();
+    return std::vector<Symmetry_record>();
   if(surface.number_of_faces() <= maximum_extraction_cells)
     return extract_modes<ConcurrencyTag>(surface, samples, cloud, clusters, metric, np, progress, stats);
   const Surface_cells<Surface> cells(surface, maximum_extraction_cells);
   if(!progress(0.7))
-    return std::vector<Symmetry>();
-  std::vector<Symmetry> found = extract_modes<ConcurrencyTag>(cells, samples, cloud, clusters, metric, np, progress, stats);
-  CGAL::for_each<ConcurrencyTag>(found, [&](Symmetry& s) {
+    return std::vector<Symmetry_record>();
+  std::vector<Symmetry_record> found = extract_modes<ConcurrencyTag>(cells, samples, cloud, clusters, metric, np, progress, stats);
+  CGAL::for_each<ConcurrencyTag>(found, [&](Symmetry_record& s) {
     s.region_faces = cells.resolve(s.matrix, s.region_faces, stats.tolerance);
     s.region_area = area_of(surface, s.region_faces);
     s.area_rel = s.region_area / surface.total_area();
@@ -297,13 +270,14 @@ std::vector<Symmetry> extract_symmetries(const Surface& surface, const Sample_se
   return found;
 }
 
-// The pipeline after sampling, for meshes and point sets alike:
-// `sample(callback)` returns the Sample_set, `make_surface(samples,
-// progress)` the surface the extraction works on (Surface_index or
-// Point_set_index).
-template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class OutputIterator, class NamedParameters>
-OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, OutputIterator out,
-                                 const NamedParameters& np, Detection_statistics* statistics)
+// The pipeline, for meshes and point sets alike: `sample(callback)` returns
+// the Sample_set, `make_surface(samples, progress)` the surface the
+// extraction works on (Surface_index or Point_set_index). Puts the
+// symmetries, sorted by votes, in `found` (none if cancelled) and returns
+// what was measured.
+template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class NamedParameters>
+Detection_statistics detect_symmetries(Sampler sample, SurfaceMaker make_surface, std::vector<Symmetry_record>& found,
+                                       const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -330,11 +304,8 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   stats.scale = samples.scale;
   stats.noise_level = samples.noise.level;
   stats.number_of_neighbors = samples.noise.number_of_neighbors;
-  if(!progress.report(0.2)) {
-    if(statistics)
-      *statistics = stats;
-    return out;
-  }
+  if(!progress.report(0.2))
+    return stats;
   const Transformation_cloud cloud = pair_samples<ConcurrencyTag>(samples, np.callback(progress.part(0.2, 0.5)));
   auto t2 = Clock::now();
   stats.timings_ms[1] = ms(t1, t2);
@@ -342,11 +313,8 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   stats.reference_reflection = cloud.mirror;
   stats.normalization = cloud.normalization;
   stats.transformations = cloud.transformations.size();
-  if(!progress.report(0.5)) {
-    if(statistics)
-      *statistics = stats;
-    return out;
-  }
+  if(!progress.report(0.5))
+    return stats;
   // Votes carry about 0.1 rad of frame noise: with the paper's tiny epsilon, a
   // noisy vote of a translation is a small rotation whose translation across
   // its axis does not count, and translations would not separate. The input
@@ -362,22 +330,33 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
   auto t3 = Clock::now();
   stats.timings_ms[2] = ms(t2, t3);
   stats.clusters = clusters.size();
-  if(!progress.report(0.7)) {
-    if(statistics)
-      *statistics = stats;
-    return out;
-  }
+  if(!progress.report(0.7))
+    return stats;
 
-  std::vector<Symmetry> found =
-      extract_symmetries<ConcurrencyTag>(make_surface(samples, progress), samples, cloud, clusters, metric, np, progress, stats);
-  std::stable_sort(found.begin(), found.end(), [](const Symmetry& a, const Symmetry& b) { return a.votes > b.votes; });
+  found = extract_symmetries<ConcurrencyTag>(make_surface(samples, progress), samples, cloud, clusters, metric, np,
+                                             progress, stats);
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Symmetry_record& a, const Symmetry_record& b) { return a.votes > b.votes; });
   stats.timings_ms[3] = ms(t3, Clock::now());
+  if(!progress.report(1.))
+    found.clear();
+  return stats;
+}
+
+// Writes `found` to `out` as Symmetry<GeomTraits, FaceDescriptor>, the i-th
+// element of the input being `element(i)`, and `stats` to the `statistics`
+// named parameter of np.
+template <class GeomTraits, class FaceDescriptor, class ElementOf, class OutputIterator, class NamedParameters>
+OutputIterator publish(std::vector<Symmetry_record>&& found, const ElementOf& element, Detection_statistics&& stats,
+                       OutputIterator out, const NamedParameters& np)
+{
+  Detection_statistics* statistics = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::statistics), static_cast<Detection_statistics*>(nullptr));
   if(statistics)
     *statistics = stats;
-  if(!progress.report(1.))
-    return out;
-  for(Symmetry& s : found)
-    *out++ = std::move(s);
+  const std::shared_ptr<const Detection_statistics> detection = std::make_shared<const Detection_statistics>(std::move(stats));
+  for(Symmetry_record& s : found)
+    *out++ = Symmetry_access::make<GeomTraits, FaceDescriptor>(std::move(s), element, detection);
   return out;
 }
 
@@ -388,7 +367,11 @@ OutputIterator detect_symmetries(Sampler sample, SurfaceMaker make_surface, Outp
 \ingroup PkgSymmetryDetectionRef
 
 detects the partial, local and global symmetries of the triangle mesh `mesh`
-and writes them, as `Symmetry` objects sorted by votes, to `out`.
+and writes them, as `Symmetry<Geom_traits, face_descriptor>` objects sorted
+by votes, to `out`: their transformations in the input's coordinates and
+units, their regions as faces of `mesh`. `Geom_traits` is the `geom_traits`
+named parameter, by default the kernel of the vertex point map's points; the
+computations convert the points to `double` once.
 
 Chains `sample_surface()`, `pair_samples()` and `cluster_transformations()`,
 then extracts the modes by decreasing votes, in chunks of 8: the 30
@@ -427,7 +410,7 @@ larger region is kept. After each chunk, the found maps of copies compose
 through the copies they share: when most of a side (region or image) of one
 lies in a side of another, their product maps the other side of the first;
 it is grown, refined (3 ICP steps on about 250 points) and measured by the
-same tests, and kept, with no votes and `Symmetry::composed` set, if it maps
+same tests, and kept, with no votes and `Symmetry::is_composed()` true, if it maps
 whole copies and is not a found one on that one's region; round after round
 until nothing new holds. So the \f$ n(n-1)/2 \f$ symmetries of \f$ n \f$ copies of a part,
 too many for each to get votes of its own, follow from those that span the
@@ -446,18 +429,21 @@ symmetries, conjugated.
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
 \tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
-\tparam OutputIterator an output iterator accepting `Symmetry`
+\tparam OutputIterator an output iterator accepting
+`Symmetry<Geom_traits, boost::graph_traits<PolygonMesh>::face_descriptor>`
 
 \param mesh the input
 \param out where the symmetries go
 \param np the named parameters of the stages (`number_of_samples`, `random_seed`,
 `parameters::rigid_only`, `parameters::reflections`, `parameters::kernel_size_ratio`, ...), and:
 \cgalNamedParamsBegin
-\cgalParam{`callback`, called with the progress in [0\, 1] throughout the stages: from the threads of their parallel loops (one at a time\, at most every 20 ms between the ends of stages); returning `false` cancels: nothing is written to `out` and the function returns within about 20 ms plus the longest single step of a stage (one jet fit\, one source's pairs\, one climb\, one mode's extraction\, one set-up step such as an AABB tree's construction): measured at most 111 ms on meshes of 72k to 89k faces and 722 ms on 1M faces (`benchmark_cancellation`), `std::function<bool(double)>`, none}
+\cgalParam{`vertex_point_map`, the points of `mesh`, a readable property map whose value type is a point of a CGAL kernel, `get(CGAL::vertex_point\, mesh)`}
+\cgalParam{`geom_traits`, the kernel of the results' points\, vectors and transformations, a model of `Kernel`, the kernel of the vertex point map's points}
+\cgalParam{`parameters::statistics`, receives what was measured (also when cancelled: the stages reached), `Detection_statistics*`, none}
+\cgalParam{`callback`, called with the progress in [0\, 1] throughout the stages: from the threads of their parallel loops (one at a time\, at most every 20 ms between the ends of stages); returning `false` cancels: nothing is written to `out` (`parameters::statistics` still receives what was measured) and the function returns within about 20 ms plus the longest single step of a stage (one jet fit\, one source's pairs\, one climb\, one mode's extraction\, one set-up step such as an AABB tree's construction): measured at most 111 ms on meshes of 72k to 89k faces and 722 ms on 1M faces (`benchmark_cancellation`), `std::function<bool(double)>`, none}
 \cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
 \cgalParam{`parameters::maximum_number_of_symmetries`, most symmetries reported\, voted and composed, `std::size_t`, 1000}
 \cgalNamedParamsEnd
-\param statistics if not null, receives what was measured
 
 \pre the preconditions of `sample_surface()` (for meshes), of `pair_samples()` and
 of `cluster_transformations()` on their parameters, and `minimum_area_ratio` in [0, 1].
@@ -471,57 +457,72 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class 
 #endif
           >
 OutputIterator detect_symmetries(const PolygonMesh& mesh, OutputIterator out,
-                                 const NamedParameters& np = CGAL::parameters::default_values(),
-                                 Detection_statistics* statistics = nullptr)
+                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
+  typedef typename GetGeomTraits<PolygonMesh, NamedParameters>::type Geom_traits;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
-  return internal::detect_symmetries<ConcurrencyTag>([&](const std::function<bool(double)>& callback) {
-                                                       return sample_surface<ConcurrencyTag>(mesh, np.callback(callback));
-                                                     },
-                                                     [&](const Sample_set& samples, internal::Progress& progress) {
-                                                       return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level),
-                                                                                     internal::noise_sets_tolerance(samples), ConcurrencyTag(),
-                                                                                     &progress);
-                                                     },
-                                                     out, np, statistics);
+  auto sample = [&](const std::function<bool(double)>& callback) {
+    return sample_surface<ConcurrencyTag>(mesh, np.callback(callback));
+  };
+  auto make_surface = [&](const Sample_set& samples, internal::Progress& progress) {
+    return internal::Surface_index(mesh, vpm, internal::normal_smoothing_radius(samples.noise.level),
+                                   internal::noise_sets_tolerance(samples), ConcurrencyTag(), &progress);
+  };
+  std::vector<internal::Symmetry_record> found;
+  Detection_statistics stats = internal::detect_symmetries<ConcurrencyTag>(sample, make_surface, found, np);
+  // (the faces in the order of `faces(mesh)`, which the surface follows)
+  const std::vector<face_descriptor> elements(faces(mesh).begin(), faces(mesh).end());
+  return internal::publish<Geom_traits, face_descriptor>(
+      std::move(found), [&](std::size_t i) { return elements[i]; }, std::move(stats), out, np);
 }
 
 /*!
 \ingroup PkgSymmetryDetectionRef
 
 detects the partial, local and global symmetries of a point set with
-oriented normals and writes them, as `Symmetry` objects sorted by votes, to
-`out`: the same pipeline as `detect_symmetries()` for a mesh, on the samples
+oriented normals and writes them, as `Symmetry<Geom_traits, Index>` objects
+sorted by votes, to `out`: the same pipeline as `detect_symmetries()` for a mesh, on the samples
 of `sample_surface()` for a point set. The surface near a point is its
 tangent plane, a point stands for the disk of its 8 nearest neighbours, and
-regions grow over the 8-nearest-neighbour graph: `Symmetry::region_faces`
-holds indices of points (in iteration order), and areas are those of the
-disks.
+regions grow over the 8-nearest-neighbour graph: `Symmetry::region()`
+holds points, as their `CGAL::Point_set_3::Index` for a `CGAL::Point_set_3`
+(`Index` is that type), and otherwise as their positions in the range
+(`Index` is `std::size_t`); areas are those of the disks. `Geom_traits` is the
+`geom_traits` named parameter, by default the kernel of the point map's
+points.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
-\tparam PointRange a model of `ConstRange` (it must have an `iterator` type)
-\tparam OutputIterator an output iterator accepting `Symmetry`
+\tparam PointRange a model of `ConstRange` (it must have an `iterator` type), e.g. a `CGAL::Point_set_3`
+\tparam OutputIterator an output iterator accepting `Symmetry<Geom_traits, Index>`
 
 \param points the input
 \param out where the symmetries go
-\param np `point_map` and `normal_map` (required), and the named parameters of `detect_symmetries()` for a mesh
-\param statistics if not null, receives what was measured
+\param np `point_map` (by default `CGAL::Identity_property_map`, or the point set's own) and `normal_map`
+(required, but for a `CGAL::Point_set_3` that has its own), `geom_traits`, and the named parameters of
+`detect_symmetries()` for a mesh
 
 \pre the preconditions of `sample_surface()` (for point sets), of `pair_samples()`
 and of `cluster_transformations()` on their parameters, and `minimum_area_ratio` in [0, 1].
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
 */
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class OutputIterator, class NamedParameters
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters
 #ifndef DOXYGEN_RUNNING
           , std::enable_if_t<internal::is_point_range<PointRange>::value, int> = 0
 #endif
           >
-OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, const NamedParameters& np,
-                                 Detection_statistics* statistics = nullptr)
+OutputIterator detect_symmetries(const PointRange& points, OutputIterator out,
+                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
+  typedef typename CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>::Geom_traits Geom_traits;
+  typedef typename internal::Point_descriptor<PointRange>::type point_descriptor;
+  auto sample = [&](const std::function<bool(double)>& callback) {
+    return sample_surface<ConcurrencyTag>(points, np.callback(callback));
+  };
   auto make_surface = [&](const Sample_set& samples, internal::Progress& progress) {
     std::vector<Eigen::Vector3d> positions, normals;
     internal::point_set_coordinates(points, np, positions, normals);
@@ -529,10 +530,10 @@ OutputIterator detect_symmetries(const PointRange& points, OutputIterator out, c
                                      internal::normal_smoothing_radius(samples.noise.level),
                                      internal::noise_sets_tolerance(samples), &progress);
   };
-  return internal::detect_symmetries<ConcurrencyTag>([&](const std::function<bool(double)>& callback) {
-                                                       return sample_surface<ConcurrencyTag>(points, np.callback(callback));
-                                                     },
-                                                     make_surface, out, np, statistics);
+  std::vector<internal::Symmetry_record> found;
+  Detection_statistics stats = internal::detect_symmetries<ConcurrencyTag>(sample, make_surface, found, np);
+  const internal::Point_descriptor<PointRange> element(points);
+  return internal::publish<Geom_traits, point_descriptor>(std::move(found), element, std::move(stats), out, np);
 }
 
 } // namespace Symmetry_detection

@@ -4,7 +4,7 @@
 #ifndef CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
 #define CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
 
-#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/run_both.h>
@@ -843,7 +843,7 @@ template <class Surface>
 void drop_axial_slide(const Surface& surface, Eigen::Matrix4d& T, std::vector<std::size_t>& region,
                       const std::vector<std::size_t>& seeds, double tolerance, double length, bool with_scale)
 {
-  Symmetry probe;
+  Symmetry_record probe;
   probe.matrix = T;
   classify(probe, length);
   if(probe.kind != Symmetry_kind::screw && probe.kind != Symmetry_kind::glide_reflection)

@@ -31,11 +31,11 @@ namespace internal {
 
 // The symmetries that may belong to the point group of the whole input:
 // isometries with a fixed point whose region covers `global_area` of it.
-inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry>& symmetries, double global_area)
+inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry_record>& symmetries, double global_area)
 {
   std::vector<std::size_t> candidates;
   for(std::size_t k = 0; k < symmetries.size(); ++k) {
-    const Symmetry& s = symmetries[k];
+    const Symmetry_record& s = symmetries[k];
     const bool point_fixing = s.kind == Symmetry_kind::rotation || s.kind == Symmetry_kind::reflection ||
                               s.kind == Symmetry_kind::rotoreflection || s.kind == Symmetry_kind::point_reflection;
     if(point_fixing && s.area_rel >= global_area)
@@ -48,7 +48,7 @@ inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry>& s
 // worst one dropped while one misses it by more than `tolerance`. Among the
 // points of an underdetermined system (one axis, one plane), the one nearest
 // to `centroid`.
-inline Eigen::Vector3d common_fixed_point(const std::vector<Symmetry>& symmetries, std::vector<std::size_t>& candidates,
+inline Eigen::Vector3d common_fixed_point(const std::vector<Symmetry_record>& symmetries, std::vector<std::size_t>& candidates,
                                           double tolerance, const Eigen::Vector3d& centroid)
 {
   for(;;) {
@@ -280,11 +280,11 @@ struct Group_context
 // `symmetries.size()`: of the same kind, and the same within twice the
 // tolerance on average over the probes, as the detection merges duplicates.
 template <class Surface>
-std::size_t matching_symmetry(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
+std::size_t matching_symmetry(const Group_context<Surface>& context, const std::vector<Symmetry_record>& symmetries,
                               const Eigen::Matrix4d& T, double scale, bool& inverse)
 {
   const Eigen::Matrix4d T_inv = T.inverse();
-  Symmetry kind_of_T;
+  Symmetry_record kind_of_T;
   kind_of_T.matrix = T;
   classify(kind_of_T, scale);
   const std::size_t stride = (std::max<std::size_t>)(1, context.probes.size() / 200);
@@ -311,7 +311,7 @@ std::size_t matching_symmetry(const Group_context<Surface>& context, const std::
 // every element T maps onto the surface (it is global), measured as in the
 // detection.
 template <class ConcurrencyTag, class Surface>
-Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::Matrix4d& T,
+Symmetry_record composed_symmetry(const Group_context<Surface>& context, const Eigen::Matrix4d& T,
                            const Detection_statistics& statistics)
 {
   const Surface& surface = context.surface;
@@ -323,7 +323,7 @@ Symmetry composed_symmetry(const Group_context<Surface>& context, const Eigen::M
     mapped[f] = maps_onto(surface, T, normal_map, f, context.tolerance) ? 1 : 0;
     return context.go_on(); // (the result is then dropped)
   });
-  Symmetry s;
+  Symmetry_record s;
   s.matrix = T;
   s.composed = true;
   for(std::size_t f : all)
@@ -583,7 +583,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
 // tolerance), in vote order, then the principal candidates (each also
 // refined, when it maps half of the surface).
 template <class Surface>
-Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
+Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Symmetry_record>& symmetries,
                                const std::vector<std::size_t>& candidates, const Eigen::Vector3d& c)
 {
   std::vector<Eigen::Matrix3d> offered;
@@ -600,7 +600,7 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
 
 // The lowest mapping error of the candidates (infinite if there is none).
 template <class Surface>
-double noise_floor(const Group_context<Surface>& context, const std::vector<Symmetry>& symmetries,
+double noise_floor(const Group_context<Surface>& context, const std::vector<Symmetry_record>& symmetries,
                    const std::vector<std::size_t>& candidates)
 {
   double floor = std::numeric_limits<double>::infinity();
@@ -632,7 +632,7 @@ double global_area_ratio(const Detection_statistics& statistics, const NamedPara
 // (once `progress` says the work is cancelled: `C1` with no element, and
 // `symmetries` as given)
 template <class ConcurrencyTag, class Surface>
-Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>& symmetries,
+Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry_record>& symmetries,
                                    const Detection_statistics& statistics, double global_area, unsigned int seed,
                                    Progress& progress)
 {
@@ -697,6 +697,24 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry>
   return group;
 }
 
+// The group stage on the records of `symmetries`, whose new elements are
+// appended to it, the i-th element of the input being `element(i)`.
+template <class ConcurrencyTag, class Surface, class GeomTraits, class FaceDescriptor, class ElementOf>
+Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
+                                   const ElementOf& element, const Detection_statistics& statistics,
+                                   double global_area, unsigned int seed, Progress& progress)
+{
+  std::vector<Symmetry_record> records = records_of(symmetries);
+  const std::size_t given = records.size();
+  const Symmetry_group group = find_symmetry_group<ConcurrencyTag>(surface, records, statistics, global_area, seed, progress);
+  const std::shared_ptr<const Detection_statistics> detection =
+      symmetries.empty() ? std::make_shared<const Detection_statistics>(statistics)
+                         : Symmetry_access::detection(symmetries.front());
+  for(std::size_t k = given; k < records.size(); ++k)
+    symmetries.push_back(Symmetry_access::make<GeomTraits, FaceDescriptor>(std::move(records[k]), element, detection));
+  return group;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -752,7 +770,7 @@ group is made exact near them by averaging over it (Grove, Karcher and
 Ruh's correction of an approximate representation), so the errors of the
 measured elements average out. Compositions recover the elements whose votes were weak or
 missed: each element that neither it nor its inverse is among `symmetries`
-is appended to `symmetries`, with `Symmetry::composed` set (found by no
+is appended to `symmetries`, with `Symmetry::is_composed()` true (found by no
 vote: a composition or a principal axis), no votes, and
 the faces it maps onto the surface as its region (except for a
 continuous group, whose finite part found is arbitrary: only its
@@ -774,6 +792,7 @@ surface if any does), since the finite part may have no room for them.
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
 \tparam PolygonMesh a model of `FaceListGraph` whose faces are triangles
+\tparam GeomTraits, FaceDescriptor those of the symmetries (`detect_symmetries()` on `mesh`)
 
 \param mesh the input of `detect_symmetries()`
 \param symmetries its output, in its order; the composed elements are appended
@@ -794,13 +813,13 @@ positive tolerance); `global_area_ratio` in (0, 1].
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
 */
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class GeomTraits, class FaceDescriptor,
           class NamedParameters = CGAL::parameters::Default_named_parameters
 #ifndef DOXYGEN_RUNNING
           , std::enable_if_t<!internal::is_point_range<PolygonMesh>::value, int> = 0
 #endif
           >
-Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry>& symmetries,
+Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
                                    const Detection_statistics& statistics,
                                    const NamedParameters& np = CGAL::parameters::default_values())
 {
@@ -813,8 +832,9 @@ Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry
   const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level),
                                         internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
                                         ConcurrencyTag(), &progress);
-  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area,
-                                                       internal::random_seed(np), progress);
+  const std::vector<FaceDescriptor> elements(faces(mesh).begin(), faces(mesh).end());
+  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, [&](std::size_t i) { return elements[i]; },
+                                                       statistics, global_area, internal::random_seed(np), progress);
 }
 
 /*!
@@ -828,15 +848,17 @@ holds indices of points).
 \param points the input of `detect_symmetries()`
 \param symmetries its output, in its order; the composed elements are appended
 \param statistics what `detect_symmetries()` measured
-\param np `point_map` and `normal_map` (required), `parameters::global_area_ratio`, `random_seed` and `callback`
+\param np `point_map` and `normal_map` (as for `detect_symmetries()`), `parameters::global_area_ratio`, `random_seed` and `callback`
 */
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class NamedParameters
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class GeomTraits, class FaceDescriptor,
+          class NamedParameters = CGAL::parameters::Default_named_parameters
 #ifndef DOXYGEN_RUNNING
           , std::enable_if_t<internal::is_point_range<PointRange>::value, int> = 0
 #endif
           >
-Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetry>& symmetries,
-                                   const Detection_statistics& statistics, const NamedParameters& np)
+Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
+                                   const Detection_statistics& statistics,
+                                   const NamedParameters& np = CGAL::parameters::default_values())
 {
   if(symmetries.empty() && !(statistics.tolerance > 0))
     return Symmetry_group(); // a cancelled detection
@@ -848,7 +870,8 @@ Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetr
                                           internal::normal_smoothing_radius(statistics.noise_level),
                                           internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
                                           &progress);
-  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, statistics, global_area,
+  const internal::Point_descriptor<PointRange> element(points);
+  return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, element, statistics, global_area,
                                                        internal::random_seed(np), progress);
 }
 

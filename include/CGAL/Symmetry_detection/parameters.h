@@ -27,6 +27,7 @@ enum number_of_seeds_t { number_of_seeds };
 enum minimum_area_ratio_t { minimum_area_ratio };
 enum maximum_number_of_symmetries_t { maximum_number_of_symmetries };
 enum global_area_ratio_t { global_area_ratio };
+enum statistics_t { statistics };
 } // namespace internal_np
 /// \endcond
 
@@ -107,6 +108,10 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(minimum_area_ratio)
 CGAL_SYMMETRY_DETECTION_PARAMETER(maximum_number_of_symmetries)
 /// smallest region of an element of the point group (`find_symmetry_group()`), over the total area. Default 0.85.
 CGAL_SYMMETRY_DETECTION_PARAMETER(global_area_ratio)
+
+/// a `Detection_statistics*` that receives what `detect_symmetries()` measured (also when it is
+/// cancelled: the stages reached). Default none.
+CGAL_SYMMETRY_DETECTION_PARAMETER(statistics)
 
 #undef CGAL_SYMMETRY_DETECTION_PARAMETER
 

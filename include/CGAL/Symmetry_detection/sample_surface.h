@@ -15,6 +15,7 @@
 #include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Point_set_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -41,6 +42,37 @@ template <class T, class = void>
 struct is_point_range : std::false_type {};
 template <class T>
 struct is_point_range<T, std::void_t<typename T::iterator, decltype(std::declval<const T&>().begin())> > : std::true_type {};
+
+// The element of a point range that the i-th point is, in a region: its
+// position in the range, or its index in a CGAL::Point_set_3.
+template <class PointRange>
+struct Point_descriptor
+{
+  typedef std::size_t type;
+  explicit Point_descriptor(const PointRange&) {}
+  type operator()(std::size_t i) const { return i; }
+};
+template <class Point, class Vector>
+struct Point_descriptor<CGAL::Point_set_3<Point, Vector> >
+{
+  typedef typename CGAL::Point_set_3<Point, Vector>::Index type;
+  explicit Point_descriptor(const CGAL::Point_set_3<Point, Vector>& points) : indices(points.begin(), points.end()) {}
+  type operator()(std::size_t i) const { return indices[i]; }
+  std::vector<type> indices;
+};
+
+// A CGAL::Point_set_3 given without a `normal_map` must have its own.
+template <class PointRange, class NamedParameters>
+void check_normal_map(const PointRange&, const NamedParameters&)
+{
+}
+template <class Point, class Vector, class NamedParameters>
+void check_normal_map(const CGAL::Point_set_3<Point, Vector>& points, const NamedParameters&)
+{
+  if(CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::normal_t>::value)
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(points.has_normal_map(),
+        "sample_surface: the point set has no normal map (estimate and orient normals first)");
+}
 
 // The noise at the vertices of the mesh (`vertex_noise()`), measured at at
 // most 256 of them, evenly strided in the mesh's order (which moving the
@@ -85,6 +117,7 @@ void point_set_coordinates(const PointRange& points, const NamedParameters& np, 
 {
   typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
   static_assert(Helper::has_normal_map(), "a point set needs oriented normals (the normal_map named parameter)");
+  check_normal_map(points, np);
   const auto point_map = Helper::get_const_point_map(points, np);
   const auto normal_map = Helper::get_normal_map(points, np);
   for(const auto& x : points) {

@@ -4,7 +4,7 @@
 #ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_COMPOSE_SYMMETRIES_H
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_COMPOSE_SYMMETRIES_H
 
-#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
@@ -26,7 +26,7 @@ namespace internal {
 // The two sides of a symmetry T: its region R and its image I = T(R), as
 // sorted faces (the image: the faces that the region's centroids land on).
 template <class Surface>
-std::vector<std::size_t> image_faces(const Surface& surface, const Symmetry& s, double tolerance)
+std::vector<std::size_t> image_faces(const Surface& surface, const Symmetry_record& s, double tolerance)
 {
   std::vector<std::size_t> image;
   image.reserve(s.region_faces.size());
@@ -142,7 +142,7 @@ struct Shared_parts
   // may be flat, where different maps agree: those compare everywhere
   // (`Extraction_context::same()`).
   template <class Surface>
-  bool same(const Extraction_context<Surface>& context, const std::vector<Symmetry>& found, std::size_t k,
+  bool same(const Extraction_context<Surface>& context, const std::vector<Symmetry_record>& found, std::size_t k,
             const Eigen::Matrix4d& T) const
   {
     const Eigen::Matrix4d& K = found[k].matrix;
@@ -161,7 +161,7 @@ struct Shared_parts
     return reached;
   }
   template <class Surface>
-  bool known(const Extraction_context<Surface>& context, const std::vector<Symmetry>& found,
+  bool known(const Extraction_context<Surface>& context, const std::vector<Symmetry_record>& found,
              const Eigen::Matrix4d& T) const
   {
     for(std::size_t k = 0; k < points.size(); ++k)
@@ -182,7 +182,7 @@ struct Shared_parts
 // 2 `limit` products are grown in all), or the work is cancelled (`progress`,
 // asked before each product is grown; what was added is then incomplete).
 template <class ConcurrencyTag, class Surface>
-bool add_compositions(const Extraction_context<Surface>& context, std::vector<Symmetry>& found, Shared_parts& parts,
+bool add_compositions(const Extraction_context<Surface>& context, std::vector<Symmetry_record>& found, Shared_parts& parts,
                       std::size_t limit, bool with_scale, Progress* progress = nullptr)
 {
   const Surface& surface = context.surface;
@@ -304,7 +304,7 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
       }
     }
     parts.verified += distinct.size();
-    std::vector<Symmetry> made(distinct.size());
+    std::vector<Symmetry_record> made(distinct.size());
     std::vector<std::vector<std::size_t> > made_images(distinct.size());
     std::vector<char> kept(distinct.size(), 0);
     std::vector<std::size_t> slots(distinct.size());

@@ -5,7 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACTION_CONTEXT_H
 
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
-#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 #include <CGAL/Symmetry_detection/extract_symmetry.h>
 
 #include <Eigen/Dense>
@@ -103,7 +103,7 @@ struct Extraction_context
   // `minimum_area` (a similarity that shrinks a region onto a spot fits it
   // trivially), its errors are not those of an accidental fit, and, for a
   // similarity, its region fixes the scale (`fixes_scale()`).
-  bool measure(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, Symmetry& s) const
+  bool measure(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, Symmetry_record& s) const
   {
     const std::vector<Eigen::Vector3d> points = region_points(surface, region);
     double moved = 0;

@@ -7,8 +7,8 @@
 // Lattice fitting of the subspaces found by Orbit_ransac: discrete or
 // continuous, fundamental generator, order, kind (see find_orbits()).
 
-#include <CGAL/Symmetry_detection/Orbit.h>
-#include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/orbit_record.h>
+#include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 #include <CGAL/Symmetry_detection/internal/lie_algebra.h>
 #include <CGAL/number_type_config.h>
 
@@ -35,7 +35,7 @@ class Orbit_fitter
 public:
   // the orientation-preserving symmetries are the candidates, in the normalised
   // frame N; `band` is the extraction's tolerance (input units; 0 for 1% of the scale)
-  Orbit_fitter(const std::vector<Symmetry>& symmetries, const Eigen::Matrix4d& normalization, double band = 0)
+  Orbit_fitter(const std::vector<Symmetry_record>& symmetries, const Eigen::Matrix4d& normalization, double band = 0)
     : m_symmetries(symmetries), m_N(normalization), m_N_inv(normalization.inverse())
   {
     // Accidental partial symmetries are no orbit members: they have few votes
@@ -43,7 +43,7 @@ public:
     // extraction's tolerance band (1% of the scale, more under noise; uniform
     // errors give an RMS near half of it, true symmetries much less)
     std::size_t strongest = 0;
-    for(const Symmetry& s : symmetries)
+    for(const Symmetry_record& s : symmetries)
       strongest = (std::max)(strongest, s.votes);
     if(!(band > 0))
       band = 0.01 / normalization(0, 0);
@@ -68,7 +68,7 @@ public:
   // fits a lattice to a subspace (inliers index the candidates); false if it is no orbit
   template <class Metric, class Basis>
   bool fit(const Basis& basis, const std::vector<std::size_t>& inliers, const std::vector<Eigen::VectorXd>& coefficients,
-           const Metric& metric, double threshold, Orbit& orbit)
+           const Metric& metric, double threshold, Orbit_record& orbit)
   {
     std::vector<std::size_t> free;
     std::vector<double> c;
@@ -97,7 +97,7 @@ private:
 
   Matrix4 to_input(const Vector7& g) const { return m_N_inv * sim3_exp(g) * m_N; }
 
-  void set_generators(const std::vector<Vector7>& generators, Orbit& orbit) const
+  void set_generators(const std::vector<Vector7>& generators, Orbit_record& orbit) const
   {
     orbit.generators.clear();
     orbit.generator_logs.clear();
@@ -105,7 +105,7 @@ private:
       orbit.generators.push_back(to_input(g));
       orbit.generator_logs.push_back(sim3_log(orbit.generators.back()));
     }
-    Symmetry s;
+    Symmetry_record s;
     s.matrix = orbit.generators.front();
     classify(s, scale());
     orbit.angle = s.angle;
@@ -119,7 +119,7 @@ private:
   // the powers of g also claim the free candidates that match them (the log
   // wraps at pi, so G^m is not on the line for large m)
   template <class Metric>
-  void extend(const Vector7& g, int max_power, const Metric& metric, double threshold, Orbit& orbit) const
+  void extend(const Vector7& g, int max_power, const Metric& metric, double threshold, Orbit_record& orbit) const
   {
     const Matrix4 G = sim3_exp(g);
     std::vector<Vector7> powers;
@@ -146,7 +146,7 @@ private:
   // or scaling one; false if it is no orbit.
   template <class Metric>
   bool fit_line(Vector7 e, const std::vector<std::size_t>& members, const std::vector<double>& c, const Metric& metric,
-                double threshold, Orbit& orbit) const
+                double threshold, Orbit_record& orbit) const
   {
     std::size_t top = 0;
     for(std::size_t k = 1; k < members.size(); ++k)
@@ -184,7 +184,7 @@ private:
 
   template <class Metric>
   bool fit_rotational_line(const Vector7& e, const std::vector<std::size_t>& members, const std::vector<double>& c,
-                           const std::vector<double>& a, const Metric& metric, double threshold, Orbit& orbit) const
+                           const std::vector<double>& a, const Metric& metric, double threshold, Orbit_record& orbit) const
   {
     orbit.kind = Orbit_kind::rotational;
     std::vector<int> multiple;
@@ -212,7 +212,7 @@ private:
   template <class Metric>
   bool fit_linear_line(Symmetry_kind kind, const Vector7& e, const std::vector<std::size_t>& members,
                        const std::vector<double>& c, const std::vector<double>& a, const Metric& metric,
-                       double threshold, Orbit& orbit) const
+                       double threshold, Orbit_record& orbit) const
   {
     orbit.kind = kind == Symmetry_kind::translation ? Orbit_kind::translational
                  : kind == Symmetry_kind::screw     ? Orbit_kind::helical
@@ -329,7 +329,7 @@ private:
   // their signed multiple as coefficient) join the orbit; returns the
   // largest multiple
   int add_members(const std::vector<std::size_t>& members, const std::vector<double>& c,
-                  const std::vector<int>& multiple, bool discrete, Orbit& orbit) const
+                  const std::vector<int>& multiple, bool discrete, Orbit_record& orbit) const
   {
     int largest = 0;
     for(std::size_t k = 0; k < members.size(); ++k) {
@@ -375,7 +375,7 @@ private:
   }
 
   // a 2- or 3-dimensional lattice of translations
-  bool fit_lattice(int k, const std::vector<std::size_t>& members, Orbit& orbit) const
+  bool fit_lattice(int k, const std::vector<std::size_t>& members, Orbit_record& orbit) const
   {
     std::vector<std::pair<double, std::size_t> > by_length;
     for(std::size_t m : members) {
@@ -481,7 +481,7 @@ private:
     return true;
   }
 
-  const std::vector<Symmetry>& m_symmetries;
+  const std::vector<Symmetry_record>& m_symmetries;
   Matrix4 m_N, m_N_inv;
   std::vector<std::size_t> m_candidates;
   std::vector<Vector7> m_logs;
