@@ -5,7 +5,8 @@
 // runs cancelled at 5%, 15%, ..., 95% of the uncancelled run's time (every
 // call of the callback from that moment on returns false): the latency is
 // the time from that moment to the function's return, and the symmetries
-// the cancelled runs output (none is right). Inputs: a CGAL mesh (default refined_elephant.off, 89k
+// the cancelled runs output (those extracted before the request: none
+// before the extraction). Inputs: a CGAL mesh (default refined_elephant.off, 89k
 // faces), a ring of 8 copies of a blob, and a wavy height field of 1M faces.
 // Then the same for find_symmetry_group() after a detection, on CGAL meshes
 // whose group takes long (pinion.off, cube-meshed.off): the output of a

@@ -66,8 +66,8 @@ int main(int argc, char** argv)
         out << cell;
       }
   // on top, the votes of the four most-voted direct modes: the orbit's members
-  const std::vector<SD::Cluster> clusters = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(
-      cloud, CGAL::parameters::default_values(), SD::Adjoint_invariant_metric<>(1, 1, SD::parameters::defaults::clustering_gamma, SD::parameters::defaults::clustering_epsilon));
+  // (with the metric detect_symmetries() clusters with, the default)
+  const std::vector<SD::Cluster> clusters = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud);
   int shown = 0;
   for(const SD::Cluster& c : clusters) {
     if(c.mirrored || shown == 4)

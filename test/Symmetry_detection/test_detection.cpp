@@ -605,11 +605,11 @@ TEST(ClusterTransformations, TopModesAreTheTrueSymmetriesOfThreeCopies)
   const Three_copies scene(31);
   const auto samples = SD::sample_surface(scene.mesh, SDP::number_of_samples(2000));
   const auto cloud = SD::pair_samples<CGAL::Parallel_if_available_tag>(samples, SDP::rigid_only(true));
-  double sigma = 0;
+  SD::Detection_statistics stats;
   const auto clusters = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(
-      cloud, CGAL::parameters::default_values(), SD::Adjoint_invariant_metric<>(), &sigma);
+      cloud, SDP::metric(SD::Adjoint_invariant_metric<>(), SDP::statistics(&stats)));
   ASSERT_GE(clusters.size(), 3u);
-  EXPECT_GT(sigma, 0.);
+  EXPECT_GT(stats.kernel_size, 0.);
   const Eigen::Vector3d c0 = (scene.placements[0] * Eigen::Vector4d(0, 0, 0, 1)).head<3>();
   const Eigen::Vector3d c1 = (scene.placements[1] * Eigen::Vector4d(0, 0, 0, 1)).head<3>();
   const std::vector<Eigen::Matrix4d> truth = scene.truth();
@@ -729,8 +729,8 @@ TEST(ClusterTransformations, ContinuumOfNearSymmetriesIsBoundedAndKeepsTheTrueMo
   for(int k = 0; k < 400; ++k)
     vote(true_omega + 0.01 * rnd.in_ball(1.), true_u + 0.01 * rnd.in_ball(1.), 0.);
   const SD::Adjoint_invariant_metric<> metric(1., 1., 1., 0.02);
-  const auto seq = SD::cluster_transformations(cloud, SDP::number_of_seeds(200), metric);
-  const auto par = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud, SDP::number_of_seeds(200), metric);
+  const auto seq = SD::cluster_transformations(cloud, SDP::number_of_seeds(200, SDP::metric(metric)));
+  const auto par = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud, SDP::number_of_seeds(200, SDP::metric(metric)));
   ASSERT_EQ(seq.size(), par.size());
   for(std::size_t k = 0; k < seq.size(); ++k)
     ASSERT_EQ(seq[k].members, par[k].members);

@@ -297,6 +297,42 @@ TEST(DetectOrbits, AsymmetricShapeHasNoOrbit)
   }
 }
 
+// Orbit_ransac, counting the searches it runs
+struct Counting_ransac : SD::Orbit_ransac<>
+{
+  static int searches;
+  Counting_ransac(const Metric& metric, double threshold, int maximum_dimension, unsigned int seed)
+    : SD::Orbit_ransac<>(metric, threshold, maximum_dimension, seed)
+  {}
+  template <class OutputIterator>
+  OutputIterator detect(const std::vector<Log_vector>& points, const std::vector<double>& weights,
+                        OutputIterator out) const
+  {
+    ++searches;
+    return SD::Orbit_ransac<>::detect(points, weights, out);
+  }
+};
+int Counting_ransac::searches = 0;
+
+TEST(DetectOrbits, TheRansacIsATemplateParameter)
+{
+  // a model of OrbitRansac plugged into detect_orbits(): it runs the
+  // searches (one per kind of symmetry) and finds the ring's orbit of order 6
+  sd_test::Random rnd(78);
+  const Eigen::Vector3d axis = rnd.unit_vector(), c = rnd.in_ball(3.);
+  const Mesh ring = sd_test::copies(small_blob(), sd_test::powers(sd_test::screw(axis, c, M_PI / 3, 0), 6, base_placement(rnd, c, axis)));
+  std::vector<sd_test::Symmetry> symmetries;
+  SD::detect_symmetries<Par>(ring, std::back_inserter(symmetries), SDP::random_seed(3));
+  std::vector<sd_test::Orbit> plain, counted;
+  SD::detect_orbits(symmetries, std::back_inserter(plain));
+  SD::detect_orbits<Counting_ransac>(symmetries, std::back_inserter(counted));
+  EXPECT_EQ(Counting_ransac::searches, 3);
+  ASSERT_EQ(plain.size(), counted.size());
+  ASSERT_FALSE(counted.empty());
+  EXPECT_EQ(counted.front().order(), 6u);
+  EXPECT_EQ(counted.front().members(), plain.front().members());
+}
+
 TEST(DetectOrbits, DeterministicForSeedAndThreads)
 {
   sd_test::Random rnd(77);

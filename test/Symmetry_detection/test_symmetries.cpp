@@ -1,6 +1,8 @@
 // End-to-end tests of detect_symmetries() on scenes with exact ground truth,
 // and on their moved, rotated and scaled copies.
 
+#include <CGAL/Symmetry_detection/Euler_angle_map.h>
+#include <CGAL/Symmetry_detection/Weighted_euclidean_metric.h>
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
@@ -14,6 +16,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -159,6 +162,46 @@ TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
     for(std::size_t k = 0; k < 3; ++k)
       EXPECT_NEAR(found[k].scale(), 1., 0.02);
   }
+}
+
+TEST(DetectSymmetries, BaselineOfThePaperRunsThroughTheSameEntryPoint)
+{
+  // The R^7 baseline of Mitra et al. (Euler angles and translation, the
+  // weighted Euclidean metric, votes in the input's own coordinates),
+  // plugged into detect_symmetries(): on three rigid copies as placed it
+  // finds their three symmetries too, and its votes were not normalised
+  const Copies_scene scene(41, random_placements(42, 3));
+  std::vector<sd_test::Symmetry> baseline;
+  SD::Detection_statistics stats;
+  SD::detect_symmetries<Par>(
+      scene.mesh, std::back_inserter(baseline),
+      SDP::lie_algebra_map(SD::Euler_angle_map<>(),
+                           SDP::metric(SD::Weighted_euclidean_metric<>(),
+                                       SDP::normalize_input(false, SDP::statistics(&stats, SDP::random_seed(1))))));
+  EXPECT_EQ(stats.normalization, Eigen::Matrix4d::Identity());
+  expect_top_results_are(baseline, scene, Eigen::Matrix4d::Identity(), 0.005);
+}
+
+TEST(DetectSymmetries, PluggedMapMetricAndNormalisationEachChangeTheVoting)
+{
+  // Each of the three named parameters has an effect: the kernel size (a
+  // fiftieth of the mean distance between votes) is measured in the map's
+  // domain, with the metric, in the coordinates of the votes; on three rigid
+  // copies as placed, the true symmetries are found with each
+  const Copies_scene scene(41, random_placements(42, 3));
+  auto kernel_size = [&](const auto& np, const std::string& what) {
+    SCOPED_TRACE(what);
+    std::vector<sd_test::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), SDP::statistics(&stats, np));
+    expect_top_results_are(found, scene, Eigen::Matrix4d::Identity(), 0.005);
+    return stats.kernel_size;
+  };
+  const double plain = kernel_size(SDP::random_seed(1), "defaults");
+  EXPECT_NE(kernel_size(SDP::lie_algebra_map(SD::Euler_angle_map<>(), SDP::random_seed(1)), "Euler angles"), plain);
+  EXPECT_NE(kernel_size(SDP::metric(SD::Adjoint_invariant_metric<>(1., 1., 10., 0.02), SDP::random_seed(1)), "gamma 10"),
+            plain);
+  EXPECT_NE(kernel_size(SDP::normalize_input(false, SDP::random_seed(1)), "input coordinates"), plain);
 }
 
 // three copies of a shape at scales 1, 1.15 and 1.3, randomly turned and placed
@@ -533,7 +576,8 @@ TEST(DetectSymmetries, CallbackIsAskedInsideTheStagesAndCancelsAtAnyCall)
     return out;
   };
   std::size_t after = 0;
-  ASSERT_FALSE(run(never, after).empty());
+  const std::vector<sd_test::Symmetry> all = run(never, after);
+  ASSERT_FALSE(all.empty());
   const std::vector<double> full = reported;
   EXPECT_FALSE(overlapped);
   ASSERT_GE(full.size(), 4u);
@@ -541,9 +585,33 @@ TEST(DetectSymmetries, CallbackIsAskedInsideTheStagesAndCancelsAtAnyCall)
   EXPECT_TRUE(std::is_sorted(full.begin(), full.end()));
   EXPECT_TRUE(std::any_of(full.begin(), full.end(), [](double x) { return x > 0.2 && x < 0.5; }))
       << "no call from inside the pairing stage";
+  // A cancelled run writes the symmetries extracted until then (none before
+  // the extraction, at 70% of the progress), each one of the full run's:
+  // it maps the corners of the scene's box where that one does
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(scene.mesh);
+  const double diag = diagonal(scene.mesh);
+  auto near = [&](const Eigen::Matrix4d& A, const Eigen::Matrix4d& B) {
+    double worst = 0;
+    for(int c = 0; c < 8; ++c) {
+      const Eigen::Vector4d p(c & 1 ? box.xmax() : box.xmin(), c & 2 ? box.ymax() : box.ymin(),
+                              c & 4 ? box.zmax() : box.zmin(), 1.);
+      worst = std::max(worst, ((A - B) * p).norm());
+    }
+    return worst < 0.005 * diag;
+  };
   for(std::size_t k : {std::size_t(0), full.size() / 4, full.size() / 2, 3 * full.size() / 4, full.size() - 1}) {
-    EXPECT_TRUE(run(k, after).empty()) << "refused at call " << k << " of " << full.size();
+    const std::vector<sd_test::Symmetry> part = run(k, after);
+    const double refused_at = reported[std::min(k, reported.size() - 1)];
     EXPECT_EQ(after, 0u) << "asked again after refusing at call " << k;
+    if(refused_at < 0.7) {
+      EXPECT_TRUE(part.empty()) << "refused at call " << k << " of " << full.size() << ", at " << refused_at;
+    }
+    EXPECT_LE(part.size(), all.size());
+    for(const sd_test::Symmetry& s : part) {
+      EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const sd_test::Symmetry& t) {
+        return near(s.matrix(), t.matrix()) || near(s.matrix(), t.matrix().inverse());
+      })) << "refused at " << refused_at << ": a symmetry the full run does not have";
+    }
   }
 }
 

@@ -3,7 +3,8 @@
 // Surface_mesh on Epick and on Epeck, a Polyhedron_3, a Point_set_3 and a
 // vector of point-normal pairs. Each must find a rotation by a multiple of
 // 72 degrees about the ring's axis whose region maps onto the surface, and
-// the mesh the orbit of order 5; a cancelled run writes nothing.
+// the mesh the orbit of order 5; a custom vertex point map moves the axis
+// with the points; a run cancelled before the extraction writes nothing.
 #include <CGAL/Symmetry_detection.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -140,6 +141,18 @@ int main()
   const SD::Symmetry_group group = SD::find_symmetry_group(ring, symmetries, stats);
   check(group.name == "C5v" || group.name == "D5h" || group.name == "D5" || group.name == "C5",
         "Surface_mesh<Epick>: point group " + group.name);
+
+  // a custom vertex_point_map: the ring moved by 5 along x, as a property of the mesh
+  Mesh with_moved = ring;
+  auto moved = with_moved.add_property_map<Mesh::Vertex_index, K::Point_3>("v:moved").first;
+  for(auto v : vertices(with_moved))
+    moved[v] = with_moved.point(v) + K::Vector_3(5, 0, 0);
+  std::vector<SD::Symmetry<K, face_descriptor> > on_moved;
+  SD::detect_symmetries(with_moved, std::back_inserter(on_moved), CGAL::parameters::vertex_point_map(moved));
+  bool axis_moved = false;
+  for(const auto& s : on_moved)
+    axis_moved |= is_ring_rotation(s) && std::abs(s.axis()->point().x() - 5) < 0.01 && std::abs(s.axis()->point().y()) < 0.01;
+  check(axis_moved, "vertex_point_map: the rotation's axis is that of the moved points (through x = 5)");
 
   // Surface_mesh on Epeck
   CGAL::Surface_mesh<EK::Point_3> exact_ring;

@@ -11,6 +11,8 @@ their coefficients, until every point belongs to one.
 class OrbitRansac
 {
 public:
+  /// a model of `AdjointInvariantMetric`
+  typedef unspecified_type Metric;
   /// `SymmetryTraits::Log_vector`
   typedef unspecified_type Log_vector;
   /// `SymmetryTraits::Orbit_basis`
@@ -20,6 +22,9 @@ public:
   /// `coefficients` (one vector of size k per inlier) and `weight` (their total weight)
   typedef unspecified_type Subspace;
 
+  /// a search with `metric`, inliers within `threshold` (squared units of the metric), subspaces of
+  /// dimension 1 to `maximum_dimension`, and `seed` for its random choices (`detect_orbits()` constructs it so)
+  OrbitRansac(const Metric& metric, double threshold, int maximum_dimension, unsigned int seed);
   /// the inlier distance, in the metric's squared units
   double threshold() const;
 

@@ -51,14 +51,16 @@ When the number of possible hypotheses is at most `maximum_hypotheses`, all are
 tried (the result is then independent of the seed).
 
 \tparam Traits a model of `SymmetryTraits`
-\tparam Metric a model of `AdjointInvariantMetric`
+\tparam MetricType a model of `AdjointInvariantMetric`
 
 \cgalModels `OrbitRansac`
 */
-template <class Traits = Symmetry_traits_3<>, class Metric = Adjoint_invariant_metric<Traits> >
+template <class Traits = Symmetry_traits_3<>, class MetricType = Adjoint_invariant_metric<Traits> >
 class Orbit_ransac
 {
 public:
+  /// the metric
+  typedef MetricType Metric;
   /// `Traits::Log_vector`
   typedef typename Traits::Log_vector Log_vector;
   /// `Traits::Orbit_basis`

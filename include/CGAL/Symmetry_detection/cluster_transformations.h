@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_CLUSTER_TRANSFORMATIONS_H
 
 #include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
+#include <CGAL/Symmetry_detection/internal/pluggable_parameters.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
@@ -661,31 +662,55 @@ Clusters are sorted by votes.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
-\tparam Metric a model of `AdjointInvariantMetric`
-
 \param cloud the output of `pair_samples()`
 \param np optional named parameters among:
 \cgalNamedParamsBegin
-\cgalParam{`parameters::kernel_size_ratio`, \f$ \sigma \f$ over the mean distance between votes, `double`, 0.02}
-\cgalParam{`parameters::number_of_seeds`, mean-shift seeds, `std::size_t`, 2000}
-\cgalParam{`random_seed`, seed of the choice of seeds, `unsigned int`, 0}
-\cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: no cluster is returned, `std::function<bool(double)>`, none}
+\cgalParamNBegin{parameters::kernel_size_ratio}
+  \cgalParamDescription{\f$ \sigma \f$ over the mean distance between votes}
+  \cgalParamType{`double`}
+  \cgalParamDefault{0.02}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::number_of_seeds}
+  \cgalParamDescription{mean-shift seeds}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{2000}
+\cgalParamNEnd
+\cgalParamNBegin{random_seed}
+  \cgalParamDescription{seed of the choice of seeds}
+  \cgalParamType{`unsigned int`}
+  \cgalParamDefault{0}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::metric}
+  \cgalParamDescription{the distance between votes}
+  \cgalParamType{a model of `AdjointInvariantMetric`}
+  \cgalParamDefault{`Adjoint_invariant_metric<>(1\, 1\, 1\, 0.02)`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::statistics}
+  \cgalParamDescription{its `Detection_statistics::kernel_size` receives \f$ \sigma \f$}
+  \cgalParamType{`Detection_statistics*`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
+\cgalParamNBegin{callback}
+  \cgalParamDescription{called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: no cluster is returned}
+  \cgalParamType{`std::function<bool(double)>`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
 \cgalNamedParamsEnd
-\param metric the distance between votes
-\param kernel_size if not null, receives \f$ \sigma \f$
 
 \pre `kernel_size_ratio` in (0, 1], `number_of_seeds` > 0.
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
 */
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Metric = Adjoint_invariant_metric<>,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
-                                             const NamedParameters& np = CGAL::parameters::default_values(),
-                                             const Metric& metric = Metric(), double* kernel_size = nullptr)
+                                             const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  typedef internal::Pluggable<NamedParameters> Pluggable;
+  const typename Pluggable::Metric metric = Pluggable::metric(np);
+  Detection_statistics* statistics = Pluggable::statistics(np);
+  double* kernel_size = statistics ? &statistics->kernel_size : nullptr;
   const double ratio = choose_parameter(get_parameter(np, internal_np::kernel_size_ratio), parameters::defaults::kernel_size_ratio);
   const std::size_t n_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), parameters::defaults::number_of_seeds);
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);

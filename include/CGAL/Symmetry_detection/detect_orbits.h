@@ -10,7 +10,10 @@
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
 #include <CGAL/Symmetry_detection/internal/orbit_lattice.h>
+#include <CGAL/Symmetry_detection/internal/pluggable_parameters.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
+
+#include <CGAL/Default.h>
 
 #include <algorithm>
 #include <iterator>
@@ -25,16 +28,20 @@ namespace internal {
 
 // The orbits among `symmetries`, by decreasing votes, as detect_orbits()
 // documents it; `statistics` are those of their detection.
-inline std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmetries,
-                                             const Detection_statistics& statistics, unsigned int seed)
+template <class OrbitRansac, class LieAlgebraMap, class Metric>
+std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmetries,
+                                      const Detection_statistics& statistics, const LieAlgebraMap& lie,
+                                      const Metric& metric, unsigned int seed)
 {
-  Orbit_fitter fitter(symmetries, statistics.normalization, statistics.tolerance);
+  static_assert(LieAlgebraMap::is_orbit_linear,
+                "detect_orbits: the LieAlgebraMap must be linear along orbits (the powers of a transformation on a "
+                "line through the origin: Sim3_log_map, not Euler_angle_map)");
+  Orbit_fitter<LieAlgebraMap> fitter(symmetries, statistics.normalization, statistics.scale, statistics.tolerance, lie);
   if(fitter.candidates().empty())
     return std::vector<Orbit_record>();
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(statistics.kernel_size > 0,
       "detect_orbits: the symmetries have no detection (no kernel size: use those of detect_symmetries())");
   const double sigma = statistics.kernel_size;
-  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma, parameters::defaults::clustering_epsilon);
   // one RANSAC per kind of symmetry: a translation is near every line of
   // rotations at a small coefficient (a tiny rotation about a far axis), so
   // kinds must not mix; only translations make lattices (k = 2, 3)
@@ -44,7 +51,8 @@ inline std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>&
   const Symmetry_kind kinds[] = {Symmetry_kind::rotation, Symmetry_kind::translation, Symmetry_kind::similarity};
   for(Symmetry_kind kind : kinds) {
     std::vector<std::size_t> group;
-    std::vector<typename Orbit_ransac<>::Log_vector> logs;
+    typedef OrbitRansac Ransac;
+    std::vector<typename Ransac::Log_vector> logs;
     std::vector<double> weights;
     for(std::size_t i = 0; i < fitter.candidates().size(); ++i)
       if(orbit_group(symmetries[fitter.candidates()[i]].kind) == kind) {
@@ -52,8 +60,8 @@ inline std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>&
         logs.push_back(fitter.logs()[i]);
         weights.push_back(fitter.weights()[i]);
       }
-    const Orbit_ransac<> ransac(metric, 9. * sigma * sigma, kind == Symmetry_kind::translation ? 3 : 1, seed);
-    std::vector<Orbit_ransac<>::Subspace> subspaces;
+    const Ransac ransac(metric, 9. * sigma * sigma, kind == Symmetry_kind::translation ? 3 : 1, seed);
+    std::vector<typename Ransac::Subspace> subspaces;
     ransac.detect(logs, weights, std::back_inserter(subspaces));
     for(auto& subspace : subspaces) {
       for(std::size_t& i : subspace.inliers)
@@ -112,6 +120,8 @@ The powers of a discrete generator then also claim the symmetries that are
 off the line only because the logarithm wraps at \f$ \pi \f$ (a helix of
 copies). A single rotation of order 2 is no orbit.
 
+\tparam OrbitRansac a model of `OrbitRansac` whose metric is that of `parameters::metric`; `CGAL::Default`
+(the default) is `Orbit_ransac<Symmetry_traits_3<>, Metric>`
 \tparam GeomTraits the kernel of the symmetries
 \tparam FaceDescriptor the elements of their regions
 \tparam OutputIterator an output iterator accepting `Orbit<GeomTraits>`
@@ -120,14 +130,28 @@ copies). A single rotation of order 2 is no orbit.
 \param out where the orbits go, by decreasing votes; `Orbit::members()` index `symmetries`
 \param np optional named parameters among:
 \cgalNamedParamsBegin
-\cgalParam{`random_seed`, seed of the RANSAC hypotheses (used only when they are too many to try all), `unsigned int`, 0}
+\cgalParamNBegin{random_seed}
+  \cgalParamDescription{seed of the RANSAC hypotheses (used only when they are too many to try all)}
+  \cgalParamType{`unsigned int`}
+  \cgalParamDefault{0}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::lie_algebra_map}
+  \cgalParamDescription{the domain the orbits are linear subspaces of}
+  \cgalParamType{a model of `LieAlgebraMap` whose `is_orbit_linear` is `true` (checked at compile time)}
+  \cgalParamDefault{`Sim3_log_map<>`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::metric}
+  \cgalParamDescription{the distance of the RANSAC and of the fit}
+  \cgalParamType{a model of `AdjointInvariantMetric`}
+  \cgalParamDefault{`Adjoint_invariant_metric<>(1\, 1\, 1\, 0.02)`}
+\cgalParamNEnd
 \cgalNamedParamsEnd
 
 \pre the symmetries come from one detection (they share its `Symmetry::detection()`).
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
 */
-template <class GeomTraits, class FaceDescriptor, class OutputIterator,
+template <class OrbitRansac = CGAL::Default, class GeomTraits, class FaceDescriptor, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 OutputIterator detect_orbits(const std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries, OutputIterator out,
                              const NamedParameters& np = CGAL::parameters::default_values())
@@ -141,8 +165,12 @@ OutputIterator detect_orbits(const std::vector<Symmetry<GeomTraits, FaceDescript
     CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(
         internal::Symmetry_access::detection(s) == internal::Symmetry_access::detection(symmetries.front()),
         "detect_orbits: the symmetries come from different detections");
+  typedef internal::Pluggable<NamedParameters> Pluggable;
+  typedef typename CGAL::Default::Get<OrbitRansac, Orbit_ransac<Symmetry_traits_3<>, typename Pluggable::Metric> >::type
+      Ransac;
   std::vector<internal::Orbit_record> orbits =
-      internal::find_orbits(internal::records_of(symmetries), symmetries.front().detection(), seed);
+      internal::find_orbits<Ransac>(internal::records_of(symmetries), symmetries.front().detection(),
+                                    Pluggable::lie_algebra_map(np), Pluggable::metric(np), seed);
   for(internal::Orbit_record& o : orbits)
     *out++ = Orbit<GeomTraits>(std::move(o));
   return out;

@@ -14,6 +14,7 @@
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
 #include <CGAL/Symmetry_detection/internal/surface_components.h>
+#include <CGAL/Symmetry_detection/internal/pluggable_parameters.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/for_each.h>
@@ -56,11 +57,12 @@ inline double normal_smoothing_radius(double noise_level) { return 10. * noise_l
 
 // The extraction of the modes of `clusters` on `surface` (a Surface_index,
 // a Point_set_index, or Surface_cells of one), as detect_symmetries()
-// documents it; sets the tolerance and the diagonal of `stats`. Empty when
-// `progress` says the work is cancelled (checked before each mode).
-template <class ConcurrencyTag, class Surface, class NamedParameters>
+// documents it; sets the tolerance and the diagonal of `stats`. Once
+// `progress` says the work is cancelled (checked before each mode), the
+// symmetries extracted until then.
+template <class ConcurrencyTag, class Surface, class Metric, class NamedParameters>
 std::vector<Symmetry_record> extract_modes(const Surface& surface, const Sample_set& samples, const Transformation_cloud& cloud,
-                                    const std::vector<Cluster>& clusters, const Adjoint_invariant_metric<>& metric,
+                                    const std::vector<Cluster>& clusters, const Metric& metric,
                                     const NamedParameters& np, Progress& progress, Detection_statistics& stats)
 {
   using CGAL::parameters::choose_parameter;
@@ -73,7 +75,8 @@ std::vector<Symmetry_record> extract_modes(const Surface& surface, const Sample_
       surface, samples.support, extraction_tolerance(samples), samples.scale, minimum_area, cloud.mirror);
   const double tolerance = stats.tolerance = context.tolerance;
   stats.bbox_diagonal = context.diagonal;
-  const Sim3_log_map<> lie;
+  // the modes are points of the map's domain
+  const typename Pluggable<NamedParameters>::Lie_algebra_map lie = Pluggable<NamedParameters>::lie_algebra_map(np);
   // about 4000 faces (points), evenly strided, to tell how much of the surface a transformation maps
   std::vector<std::size_t> probes_faces;
   for(std::size_t f = 0; f < surface.number_of_faces(); f += (std::max<std::size_t>)(1, surface.number_of_faces() / 4000))
@@ -236,8 +239,7 @@ std::vector<Symmetry_record> extract_modes(const Surface& surface, const Sample_
   if(noisy)
     found.erase(std::remove_if(found.begin(), found.end(), [&](const Symmetry_record& s) { return s.rms_error > 1.4 * floor; }),
                 found.end());
-  if(cancelled || progress.cancelled())
-    found.clear();
+  // (once cancelled, what was extracted until then: each symmetry whole)
   return found;
 }
 
@@ -247,10 +249,10 @@ constexpr std::size_t maximum_extraction_cells = 65536;
 
 // extract_modes() on `surface`, or on cells of it whose regions are then
 // resolved to its elements (Surface_cells::resolve(), at the tolerance)
-template <class ConcurrencyTag, class Surface, class NamedParameters>
+template <class ConcurrencyTag, class Surface, class Metric, class NamedParameters>
 std::vector<Symmetry_record> extract_symmetries(const Surface& surface, const Sample_set& samples,
                                          const Transformation_cloud& cloud, const std::vector<Cluster>& clusters,
-                                         const Adjoint_invariant_metric<>& metric, const NamedParameters& np,
+                                         const Metric& metric, const NamedParameters& np,
                                          Progress& progress, Detection_statistics& stats)
 {
   if(progress.cancelled()) // (`surface` may be incomplete)
@@ -273,8 +275,8 @@ std::vector<Symmetry_record> extract_symmetries(const Surface& surface, const Sa
 // The pipeline, for meshes and point sets alike: `sample(callback)` returns
 // the Sample_set, `make_surface(samples, progress)` the surface the
 // extraction works on (Surface_index or Point_set_index). Puts the
-// symmetries, sorted by votes, in `found` (none if cancelled) and returns
-// what was measured.
+// symmetries, sorted by votes, in `found` (if cancelled, those extracted
+// until then) and returns what was measured.
 template <class ConcurrencyTag, class Sampler, class SurfaceMaker, class NamedParameters>
 Detection_statistics detect_symmetries(Sampler sample, SurfaceMaker make_surface, std::vector<Symmetry_record>& found,
                                        const NamedParameters& np)
@@ -315,31 +317,21 @@ Detection_statistics detect_symmetries(Sampler sample, SurfaceMaker make_surface
   stats.transformations = cloud.transformations.size();
   if(!progress.report(0.5))
     return stats;
-  // Votes carry about 0.1 rad of frame noise: with the paper's tiny epsilon, a
-  // noisy vote of a translation is a small rotation whose translation across
-  // its axis does not count, and translations would not separate. The input
-  // is centred and scaled first, so only rotations of the frame remain, and
-  // under those the metric is invariant for any epsilon. The log-scale of a
-  // vote (a ratio of curvatures) is about as noisy as its rotation (0.1), so
-  // gamma = 1 weighs them alike: with gamma = 10 the votes of a similarity
-  // spread over three kernel sizes along s and form no mode.
-  const Adjoint_invariant_metric<> metric(1., 1., parameters::defaults::clustering_gamma,
-                                         parameters::defaults::clustering_epsilon);
-  const std::vector<Cluster> clusters =
-      cluster_transformations<ConcurrencyTag>(cloud, np.callback(progress.part(0.5, 0.7)), metric, &stats.kernel_size);
+  // (the metric of np, default_metric() by default; the kernel size to stats)
+  const std::vector<Cluster> clusters = cluster_transformations<ConcurrencyTag>(
+      cloud, parameters::statistics(&stats, np.callback(progress.part(0.5, 0.7))));
   auto t3 = Clock::now();
   stats.timings_ms[2] = ms(t2, t3);
   stats.clusters = clusters.size();
   if(!progress.report(0.7))
     return stats;
 
-  found = extract_symmetries<ConcurrencyTag>(make_surface(samples, progress), samples, cloud, clusters, metric, np,
-                                             progress, stats);
+  found = extract_symmetries<ConcurrencyTag>(make_surface(samples, progress), samples, cloud, clusters,
+                                             Pluggable<NamedParameters>::metric(np), np, progress, stats);
   std::stable_sort(found.begin(), found.end(),
                    [](const Symmetry_record& a, const Symmetry_record& b) { return a.votes > b.votes; });
   stats.timings_ms[3] = ms(t3, Clock::now());
-  if(!progress.report(1.))
-    found.clear();
+  progress.report(1.);
   return stats;
 }
 
@@ -437,12 +429,51 @@ symmetries, conjugated.
 \param np the named parameters of the stages (`number_of_samples`, `random_seed`,
 `parameters::rigid_only`, `parameters::reflections`, `parameters::kernel_size_ratio`, ...), and:
 \cgalNamedParamsBegin
-\cgalParam{`vertex_point_map`, the points of `mesh`, a readable property map whose value type is a point of a CGAL kernel, `get(CGAL::vertex_point\, mesh)`}
-\cgalParam{`geom_traits`, the kernel of the results' points\, vectors and transformations, a model of `Kernel`, the kernel of the vertex point map's points}
-\cgalParam{`parameters::statistics`, receives what was measured (also when cancelled: the stages reached), `Detection_statistics*`, none}
-\cgalParam{`callback`, called with the progress in [0\, 1] throughout the stages: from the threads of their parallel loops (one at a time\, at most every 20 ms between the ends of stages); returning `false` cancels: nothing is written to `out` (`parameters::statistics` still receives what was measured) and the function returns within about 20 ms plus the longest single step of a stage (one jet fit\, one source's pairs\, one climb\, one mode's extraction\, one set-up step such as an AABB tree's construction): measured at most 111 ms on meshes of 72k to 89k faces and 722 ms on 1M faces (`benchmark_cancellation`), `std::function<bool(double)>`, none}
-\cgalParam{`parameters::minimum_area_ratio`, smallest region kept\, over the total area, `double`, 0.02}
-\cgalParam{`parameters::maximum_number_of_symmetries`, most symmetries reported\, voted and composed, `std::size_t`, 1000}
+\cgalParamNBegin{vertex_point_map}
+  \cgalParamDescription{the points of `mesh`}
+  \cgalParamType{a readable property map whose value type is a point of a CGAL kernel}
+  \cgalParamDefault{`get(CGAL::vertex_point\, mesh)`}
+\cgalParamNEnd
+\cgalParamNBegin{geom_traits}
+  \cgalParamDescription{the kernel of the results' points\, vectors and transformations}
+  \cgalParamType{a model of `Kernel`}
+  \cgalParamDefault{the kernel of the vertex point map's points}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::statistics}
+  \cgalParamDescription{receives what was measured (also when cancelled: the stages reached)}
+  \cgalParamType{`Detection_statistics*`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::lie_algebra_map}
+  \cgalParamDescription{the map of the transformations to the voting domain (its `exp` also maps the modes back for the extraction)}
+  \cgalParamType{a model of `LieAlgebraMap`: `Euler_angle_map` is the \f$ \mathbb{R}^7 \f$ baseline}
+  \cgalParamDefault{`Sim3_log_map<>`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::metric}
+  \cgalParamDescription{the distance between votes in the clustering}
+  \cgalParamType{a model of `AdjointInvariantMetric`: `Weighted_euclidean_metric` is the baseline; its \f$ \gamma \f$ and \f$ \varepsilon \f$ are the constructor's}
+  \cgalParamDefault{`Adjoint_invariant_metric<>(1\, 1\, 1\, 0.02)`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::normalize_input}
+  \cgalParamDescription{whether the votes are taken in normalised coordinates (centroid at the origin\, the input's scale 1: any metric is then invariant under similarities of the input) or in the input's own (`false`: for comparisons of spaces and metrics\, see \ref SD_plugging "plugging": the clustering is then not invariant)}
+  \cgalParamType{`bool`}
+  \cgalParamDefault{`true`}
+\cgalParamNEnd
+\cgalParamNBegin{callback}
+  \cgalParamDescription{called with the progress in [0\, 1] throughout the stages: from the threads of their parallel loops (one at a time\, at most every 20 ms between the ends of stages); returning `false` cancels: the symmetries extracted until then are written to `out` (none if it cancels before the extraction\, in the first 70% of the progress; each one written is whole: measured and merged with its duplicates found until then)\, `parameters::statistics` receives what was measured\, and the function returns within about 20 ms plus the longest single step of a stage (one jet fit\, one source's pairs\, one climb\, one mode's extraction\, one set-up step such as an AABB tree's construction): measured at most 111 ms on meshes of 72k to 89k faces and 722 ms on 1M faces (`benchmark_cancellation`)}
+  \cgalParamType{`std::function<bool(double)>`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::minimum_area_ratio}
+  \cgalParamDescription{smallest region kept\, over the total area}
+  \cgalParamType{`double`}
+  \cgalParamDefault{0.02}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::maximum_number_of_symmetries}
+  \cgalParamDescription{most symmetries reported\, voted and composed}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{1000}
+\cgalParamNEnd
 \cgalNamedParamsEnd
 
 \pre the preconditions of `sample_surface()` (for meshes), of `pair_samples()` and

@@ -799,10 +799,26 @@ surface if any does), since the finite part may have no room for them.
 \param statistics what `detect_symmetries()` measured (tolerance, noise level, scale)
 \param np optional named parameters among:
 \cgalNamedParamsBegin
-\cgalParam{`vertex_point_map`, the points of `mesh`, a readable property map, `get(CGAL::vertex_point\, mesh)`}
-\cgalParam{`parameters::global_area_ratio`, smallest region of an element of the group\, over the total area, `double`, 0.85}
-\cgalParam{`random_seed`, seed of the choice of the probe faces, `unsigned int`, 0}
-\cgalParam{`callback`, called with the progress (0 during the search\, 1 at its end; from the threads of the parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the function then returns `C1` with no element and leaves `symmetries` as given\, within about 20 ms plus the test of one transformation (a few milliseconds) or\, while the surface is indexed\, one step of that (an AABB tree's construction), `std::function<bool(double)>`, none}
+\cgalParamNBegin{vertex_point_map}
+  \cgalParamDescription{the points of `mesh`}
+  \cgalParamType{a readable property map}
+  \cgalParamDefault{`get(CGAL::vertex_point\, mesh)`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::global_area_ratio}
+  \cgalParamDescription{smallest region of an element of the group\, over the total area}
+  \cgalParamType{`double`}
+  \cgalParamDefault{0.85}
+\cgalParamNEnd
+\cgalParamNBegin{random_seed}
+  \cgalParamDescription{seed of the choice of the probe faces}
+  \cgalParamType{`unsigned int`}
+  \cgalParamDefault{0}
+\cgalParamNEnd
+\cgalParamNBegin{callback}
+  \cgalParamDescription{called with the progress (0 during the search\, 1 at its end; from the threads of the parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the function then returns `C1` with no element and leaves `symmetries` as given\, within about 20 ms plus the test of one transformation (a few milliseconds) or\, while the surface is indexed\, one step of that (an AABB tree's construction)}
+  \cgalParamType{`std::function<bool(double)>`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
 \cgalNamedParamsEnd
 
 \returns the group; its elements index `symmetries`; `C1` with no element

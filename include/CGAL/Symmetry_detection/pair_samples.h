@@ -6,6 +6,7 @@
 
 #include <CGAL/Symmetry_detection/Sample_set.h>
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
+#include <CGAL/Symmetry_detection/internal/pluggable_parameters.h>
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
@@ -61,7 +62,8 @@ struct Transformation
 struct Transformation_cloud
 {
   std::vector<Transformation> transformations; ///< in a deterministic order
-  /// maps input coordinates to normalised ones: \f$ x \mapsto (x - c) / \mathrm{scale} \f$
+  /// maps input coordinates to those of the votes: \f$ x \mapsto (x - c) / \mathrm{scale} \f$
+  /// (the samples' centroid and the input's scale), or the identity with `parameters::normalize_input(false)`
   Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
   /// the reflection used for the mirrored copy, in input coordinates: through
   /// the centroid, normal to the least principal axis of the surface (so it
@@ -129,6 +131,16 @@ inline bool corners_agree(const Sample::Corner& a, const Sample::Corner& b)
 {
   return a.sharp_edges == b.sharp_edges && std::abs(a.edge_angle - b.edge_angle) <= 0.15 &&
          std::abs(a.cone_angle - b.cone_angle) <= 0.15;
+}
+
+// The similarity to the samples' frame: their centroid at the origin, the
+// input's scale 1.
+inline Eigen::Matrix4d sample_frame(const Sample_set& samples)
+{
+  Eigen::Matrix4d frame = Eigen::Matrix4d::Identity();
+  frame.topLeftCorner<3, 3>() /= samples.scale;
+  frame.topRightCorner<3, 1>() = -samples.centroid / samples.scale;
+  return frame;
 }
 
 // The reflection of the mirrored copy (Transformation_cloud::mirror): through
@@ -258,13 +270,17 @@ public:
     double curvature, curvature_noise;
   };
 
+  // The pairs are aligned in the samples' frame (`sample_frame()`); the
+  // votes are taken in the cloud's (the same one, or the input's own).
   Source_pairing(const Sample_set& samples, const Pairing_support& support, const Transformation_cloud& cloud,
                  const LieAlgebraMap& lie, Tolerances tolerances, bool rigid_only, bool reflections)
     : m_P(samples.samples), m_n_surface(samples.samples.size() - samples.corners), m_c(samples.centroid),
       m_scale(samples.scale), m_support(support), m_lie(lie), m_tolerances(tolerances), m_rigid_only(rigid_only),
-      m_reflections(reflections), m_M3(cloud.mirror.topLeftCorner<3, 3>()), m_normalization(cloud.normalization),
-      m_denormalization(cloud.normalization.inverse()),
-      m_mirror_normalised(cloud.normalization * cloud.mirror * m_denormalization)
+      m_reflections(reflections), m_M3(cloud.mirror.topLeftCorner<3, 3>()), m_normalization(sample_frame(samples)),
+      m_denormalization(m_normalization.inverse()),
+      m_mirror_normalised(m_normalization * cloud.mirror * m_denormalization),
+      m_votes_in_frame(cloud.normalization == m_normalization),
+      m_to_votes(cloud.normalization * m_denormalization), m_from_votes(m_to_votes.inverse())
   {}
 
   void operator()(std::size_t i, std::vector<Transformation>& found, Pairing_counts& counts) const
@@ -386,7 +402,7 @@ private:
         }
       }
       Transformation t;
-      t.log = m_lie.log(A);
+      t.log = m_votes_in_frame ? m_lie.log(A) : m_lie.log(Eigen::Matrix4d(m_to_votes * A * m_from_votes));
       t.matrix = m_denormalization * symmetry_normalised * m_normalization;
       t.source = i;
       t.target = j;
@@ -425,6 +441,8 @@ private:
   const bool m_rigid_only, m_reflections;
   const Eigen::Matrix3d m_M3;
   const Eigen::Matrix4d m_normalization, m_denormalization, m_mirror_normalised;
+  const bool m_votes_in_frame;
+  const Eigen::Matrix4d m_to_votes, m_from_votes; // from the samples' frame to the votes', and back
 };
 
 // The votes of each source, in source order, into `cloud` (each source's
@@ -478,35 +496,68 @@ error, and the accepted patch distance is `alignment_tolerance` times
 \f$ \sqrt{h^2 + 4\nu^2} \f$ (\f$ h \f$ the support spacing, \f$ \nu \f$ the
 noise level), which is \f$ h \f$ on a clean input. Every kept transformation is mapped to the
 Lie algebra in normalised coordinates, so that its log-vector does not depend
-on the placement, orientation or scale of the input except through the adjoint.
+on the placement, orientation or scale of the input except through the adjoint
+(with `normalize_input(false)`, in the input's own coordinates).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result (and its order) does not depend on it.
-\tparam LieAlgebraMap a model of `LieAlgebraMap`
-
 \param samples the output of `sample_surface()`
 \param np optional named parameters among:
 \cgalNamedParamsBegin
-\cgalParam{`random_seed`, seed of the choice of \f$ P' \f$, `unsigned int`, 0}
-\cgalParam{`parameters::rigid_only`, restrict to rigid motions (scale 1), `bool`, `false`}
-\cgalParam{`parameters::reflections`, also pair with the mirrored copy, `bool`, `true`}
-\cgalParam{`parameters::curvature_tolerance`, relative difference of curvatures accepted, `double`, 0.15}
-\cgalParam{`parameters::alignment_tolerance`, accepted mean patch distance\, in support spacings, `double`, 1.0}
-\cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the cloud returned then has no transformation, `std::function<bool(double)>`, none}
+\cgalParamNBegin{random_seed}
+  \cgalParamDescription{seed of the choice of \f$ P' \f$}
+  \cgalParamType{`unsigned int`}
+  \cgalParamDefault{0}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::rigid_only}
+  \cgalParamDescription{restrict to rigid motions (scale 1)}
+  \cgalParamType{`bool`}
+  \cgalParamDefault{`false`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::reflections}
+  \cgalParamDescription{also pair with the mirrored copy}
+  \cgalParamType{`bool`}
+  \cgalParamDefault{`true`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::curvature_tolerance}
+  \cgalParamDescription{relative difference of curvatures accepted}
+  \cgalParamType{`double`}
+  \cgalParamDefault{0.15}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::alignment_tolerance}
+  \cgalParamDescription{accepted mean patch distance\, in support spacings}
+  \cgalParamType{`double`}
+  \cgalParamDefault{1.0}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::lie_algebra_map}
+  \cgalParamDescription{the map of the transformations to the voting domain}
+  \cgalParamType{a model of `LieAlgebraMap`}
+  \cgalParamDefault{`Sim3_log_map<>`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::normalize_input}
+  \cgalParamDescription{whether the votes are taken in normalised coordinates (`Transformation_cloud::normalization`) rather than the input's}
+  \cgalParamType{`bool`}
+  \cgalParamDefault{`true`}
+\cgalParamNEnd
+\cgalParamNBegin{callback}
+  \cgalParamDescription{called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the cloud returned then has no transformation}
+  \cgalParamType{`std::function<bool(double)>`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
 \cgalNamedParamsEnd
-\param lie the map of the transformations to the voting domain (default: the SIM(3) logarithm)
 
 \pre `curvature_tolerance` > 0, `alignment_tolerance` > 0, and `samples` has a
 positive scale and a support (as `sample_surface()` makes them).
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
 */
-template <class ConcurrencyTag = CGAL::Sequential_tag, class LieAlgebraMap = Sim3_log_map<>,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Transformation_cloud pair_samples(const Sample_set& samples,
-                                  const NamedParameters& np = CGAL::parameters::default_values(),
-                                  const LieAlgebraMap& lie = LieAlgebraMap())
+                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
+  typedef internal::Pluggable<NamedParameters> Pluggable;
+  typedef typename Pluggable::Lie_algebra_map LieAlgebraMap;
+  const LieAlgebraMap lie = Pluggable::lie_algebra_map(np);
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
@@ -521,8 +572,8 @@ Transformation_cloud pair_samples(const Sample_set& samples,
 
   internal::Progress progress = internal::Progress::of(np);
   Transformation_cloud cloud;
-  cloud.normalization.topLeftCorner<3, 3>() /= samples.scale;
-  cloud.normalization.topRightCorner<3, 1>() = -samples.centroid / samples.scale;
+  if(Pluggable::normalize_input(np))
+    cloud.normalization = internal::sample_frame(samples);
   cloud.mirror = internal::shape_mirror(samples);
   if(samples.samples.size() < 2)
     return cloud;

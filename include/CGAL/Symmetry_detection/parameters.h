@@ -28,6 +28,9 @@ enum minimum_area_ratio_t { minimum_area_ratio };
 enum maximum_number_of_symmetries_t { maximum_number_of_symmetries };
 enum global_area_ratio_t { global_area_ratio };
 enum statistics_t { statistics };
+enum lie_algebra_map_t { lie_algebra_map };
+enum metric_t { metric };
+enum normalize_input_t { normalize_input };
 } // namespace internal_np
 /// \endcond
 
@@ -112,6 +115,19 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(global_area_ratio)
 /// a `Detection_statistics*` that receives what `detect_symmetries()` measured (also when it is
 /// cancelled: the stages reached). Default none.
 CGAL_SYMMETRY_DETECTION_PARAMETER(statistics)
+
+/// the map of transformations to the voting domain, a model of `LieAlgebraMap` (e.g. `Euler_angle_map`,
+/// the \f$ \mathbb{R}^7 \f$ baseline). Default `Sim3_log_map<>`.
+CGAL_SYMMETRY_DETECTION_PARAMETER(lie_algebra_map)
+/// the distance between votes, a model of `AdjointInvariantMetric` (e.g. `Weighted_euclidean_metric`, the
+/// baseline). Default `Adjoint_invariant_metric<>(1, 1, defaults::clustering_gamma, defaults::clustering_epsilon)`.
+CGAL_SYMMETRY_DETECTION_PARAMETER(metric)
+/// whether the votes are taken in normalised coordinates (the samples' centroid at the origin, the
+/// input's scale 1), which makes any metric invariant under moving and scaling the input; with `false`
+/// they are taken in the input's own coordinates, where the adjoint-invariant metric is invariant under
+/// rigid motions (as its regulariser goes to 0) but the clustering's seeding is not (see \ref SD_plugging).
+/// Default `true`.
+CGAL_SYMMETRY_DETECTION_PARAMETER(normalize_input)
 
 #undef CGAL_SYMMETRY_DETECTION_PARAMETER
 

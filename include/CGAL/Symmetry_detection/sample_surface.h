@@ -233,16 +233,56 @@ the result does not depend on it.
 \param mesh the input surface
 \param np optional named parameters among:
 \cgalNamedParamsBegin
-\cgalParam{`number_of_samples`, number of samples drawn before pruning, `std::size_t`, 2000}
-\cgalParam{`random_seed`, seed of every random choice, `unsigned int`, 0}
-\cgalParam{`vertex_point_map`, the positions of the vertices, a readable property map, `get(CGAL::vertex_point\, mesh)`}
-\cgalParam{`parameters::number_of_neighbors`, points in each jet fit (the smallest\, more under noise), `std::size_t`, 32}
-\cgalParam{`degree_fitting`, degree of the fitted jet, `std::size_t`, 2}
-\cgalParam{`degree_monge`, degree of the Monge form, `std::size_t`, 2}
-\cgalParam{`parameters::umbilic_ratio`, \f$ \rho \f$, `double`, 0.75}
-\cgalParam{`parameters::flatness_threshold`, \f$ \phi \f$, `double`, 0.05}
-\cgalParam{`parameters::sharp_angle`, angle between the normals of a sharp edge's faces\, in degrees, `double`, 30}
-\cgalParam{`callback`, called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the sample set returned is then empty, `std::function<bool(double)>`, none}
+\cgalParamNBegin{number_of_samples}
+  \cgalParamDescription{number of samples drawn before pruning}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{2000}
+\cgalParamNEnd
+\cgalParamNBegin{random_seed}
+  \cgalParamDescription{seed of every random choice}
+  \cgalParamType{`unsigned int`}
+  \cgalParamDefault{0}
+\cgalParamNEnd
+\cgalParamNBegin{vertex_point_map}
+  \cgalParamDescription{the positions of the vertices}
+  \cgalParamType{a readable property map}
+  \cgalParamDefault{`get(CGAL::vertex_point\, mesh)`}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::number_of_neighbors}
+  \cgalParamDescription{points in each jet fit (the smallest\, more under noise)}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{32}
+\cgalParamNEnd
+\cgalParamNBegin{degree_fitting}
+  \cgalParamDescription{degree of the fitted jet}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{2}
+\cgalParamNEnd
+\cgalParamNBegin{degree_monge}
+  \cgalParamDescription{degree of the Monge form}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{2}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::umbilic_ratio}
+  \cgalParamDescription{\f$ \rho \f$}
+  \cgalParamType{`double`}
+  \cgalParamDefault{0.75}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::flatness_threshold}
+  \cgalParamDescription{\f$ \phi \f$}
+  \cgalParamType{`double`}
+  \cgalParamDefault{0.05}
+\cgalParamNEnd
+\cgalParamNBegin{parameters::sharp_angle}
+  \cgalParamDescription{angle between the normals of a sharp edge's faces\, in degrees}
+  \cgalParamType{`double`}
+  \cgalParamDefault{30}
+\cgalParamNEnd
+\cgalParamNBegin{callback}
+  \cgalParamDescription{called with the progress in [0\, 1] (from the threads of its parallel loops\, one at a time\, at most every 20 ms); returning `false` cancels: the sample set returned is then empty}
+  \cgalParamType{`std::function<bool(double)>`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
 \cgalNamedParamsEnd
 
 \pre the mesh has a face, every face is a triangle, every coordinate is finite,
@@ -404,8 +444,16 @@ that level is taken if it is larger, as is: the samples are points.
 \param points the input points
 \param np the named parameters of `sample_surface()` for a mesh (but `vertex_point_map`), and:
 \cgalNamedParamsBegin
-\cgalParam{`point_map`, the positions, a readable property map of the range's value type, `CGAL::Identity_property_map`}
-\cgalParam{`normal_map`, the oriented normals, a readable property map of the range's value type, required}
+\cgalParamNBegin{point_map}
+  \cgalParamDescription{the positions}
+  \cgalParamType{a readable property map of the range's value type}
+  \cgalParamDefault{`CGAL::Identity_property_map`}
+\cgalParamNEnd
+\cgalParamNBegin{normal_map}
+  \cgalParamDescription{the oriented normals}
+  \cgalParamType{a readable property map of the range's value type}
+  \cgalParamDefault{required}
+\cgalParamNEnd
 \cgalNamedParamsEnd
 
 \pre there is a point, every coordinate of the points and normals is finite, no

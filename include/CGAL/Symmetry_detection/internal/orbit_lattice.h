@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/internal/orbit_record.h>
 #include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 #include <CGAL/Symmetry_detection/internal/lie_algebra.h>
+#include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
@@ -30,13 +31,16 @@ namespace internal {
 // refined on a coarse mesh may slide a little along its axis; the fit decides)
 inline Symmetry_kind orbit_group(Symmetry_kind k) { return k == Symmetry_kind::screw ? Symmetry_kind::rotation : k; }
 
+template <class LieAlgebraMap>
 class Orbit_fitter
 {
 public:
-  // the orientation-preserving symmetries are the candidates, in the normalised
-  // frame N; `band` is the extraction's tolerance (input units; 0 for 1% of the scale)
-  Orbit_fitter(const std::vector<Symmetry_record>& symmetries, const Eigen::Matrix4d& normalization, double band = 0)
-    : m_symmetries(symmetries), m_N(normalization), m_N_inv(normalization.inverse())
+  // the orientation-preserving symmetries are the candidates, mapped by `lie`
+  // in the frame N of the votes; `length` is the input's scale, `band` the
+  // extraction's tolerance (input units; 0 for 1% of the scale)
+  Orbit_fitter(const std::vector<Symmetry_record>& symmetries, const Eigen::Matrix4d& normalization, double length,
+               double band = 0, const LieAlgebraMap& lie = LieAlgebraMap())
+    : m_symmetries(symmetries), m_N(normalization), m_N_inv(normalization.inverse()), m_length(length), m_lie(lie)
   {
     // Accidental partial symmetries are no orbit members: they have few votes
     // (under a fifth of the strongest symmetry's) or an error spread over the
@@ -46,12 +50,12 @@ public:
     for(const Symmetry_record& s : symmetries)
       strongest = (std::max)(strongest, s.votes);
     if(!(band > 0))
-      band = 0.01 / normalization(0, 0);
+      band = 0.01 * length;
     for(std::size_t i = 0; i < symmetries.size(); ++i) {
       if(symmetries[i].matrix.topLeftCorner<3, 3>().determinant() <= 0 || 5 * symmetries[i].votes < strongest ||
          symmetries[i].rms_error > 0.35 * band)
         continue;
-      const Vector7 l = sim3_log(Matrix4(m_N * symmetries[i].matrix * m_N_inv));
+      const Vector7 l = m_lie.log(Matrix4(m_N * symmetries[i].matrix * m_N_inv));
       if(!l.allFinite())
         continue;
       m_candidates.push_back(i);
@@ -95,7 +99,7 @@ public:
 private:
   double scale() const { return 1. / m_N(0, 0); }
 
-  Matrix4 to_input(const Vector7& g) const { return m_N_inv * sim3_exp(g) * m_N; }
+  Matrix4 to_input(const Vector7& g) const { return m_N_inv * m_lie.exp(g) * m_N; }
 
   void set_generators(const std::vector<Vector7>& generators, Orbit_record& orbit) const
   {
@@ -107,7 +111,7 @@ private:
     }
     Symmetry_record s;
     s.matrix = orbit.generators.front();
-    classify(s, scale());
+    classify(s, m_length);
     orbit.angle = s.angle;
     orbit.step = s.vector;
     if(s.has_axis) {
@@ -121,12 +125,12 @@ private:
   template <class Metric>
   void extend(const Vector7& g, int max_power, const Metric& metric, double threshold, Orbit_record& orbit) const
   {
-    const Matrix4 G = sim3_exp(g);
+    const Matrix4 G = m_lie.exp(g);
     std::vector<Vector7> powers;
     Matrix4 P = Matrix4::Identity();
     for(int m = 1; m <= max_power; ++m) {
       P = P * G;
-      powers.push_back(sim3_log(P));
+      powers.push_back(m_lie.log(P));
     }
     const Symmetry_kind kind = orbit_group(m_symmetries[m_candidates[orbit.members.front()]].kind);
     for(std::size_t j = 0; j < m_candidates.size(); ++j) {
@@ -483,6 +487,8 @@ private:
 
   const std::vector<Symmetry_record>& m_symmetries;
   Matrix4 m_N, m_N_inv;
+  double m_length;
+  LieAlgebraMap m_lie;
   std::vector<std::size_t> m_candidates;
   std::vector<Vector7> m_logs;
   std::vector<double> m_weights;
