@@ -1,6 +1,9 @@
 # The command-line program on its built-in scene writes a JSON file with every
-# field of doc/Symmetry_detection/result-format.md, and finds the scene's three symmetries first.
-execute_process(COMMAND "${PROGRAM}" --json "${WORK}/default.json" --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+# field of doc/Symmetry_detection/result-format.md, and finds the scene's three symmetries first;
+# --regions and --regions-dir write the regions as PLY files (one per symmetry in the folder).
+file(REMOVE_RECURSE "${WORK}/default_regions")
+execute_process(COMMAND "${PROGRAM}" --json "${WORK}/default.json" --regions "${WORK}/default_regions.ply"
+                        --regions-dir "${WORK}/default_regions" --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "default run failed (${rc})")
 endif()
@@ -59,4 +62,17 @@ list(SORT kinds)
 if(NOT kinds STREQUAL "reflection;rotoreflection;screw")
   message(FATAL_ERROR "expected a reflection, a rotoreflection and a screw first, got ${kinds}")
 endif()
+# the PLY files: a binary header with the property `symmetry`, one file per symmetry
+string(JSON n_symmetries LENGTH "${json}" symmetries)
+file(GLOB per_symmetry "${WORK}/default_regions/symmetry_*.ply")
+list(LENGTH per_symmetry n_files)
+if(NOT n_files EQUAL n_symmetries)
+  message(FATAL_ERROR "--regions-dir wrote ${n_files} files for ${n_symmetries} symmetries")
+endif()
+foreach(ply "${WORK}/default_regions.ply" "${WORK}/default_regions/symmetry_0.ply")
+  file(READ "${ply}" header LIMIT 400)
+  if(NOT header MATCHES "^ply\nformat binary_little_endian" OR NOT header MATCHES "property int symmetry")
+    message(FATAL_ERROR "${ply} is not a binary PLY with a property symmetry")
+  endif()
+endforeach()
 message(STATUS "${out}")

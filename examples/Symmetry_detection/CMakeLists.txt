@@ -28,6 +28,7 @@ set(examples
   gear_orbits                        # the orbits of a gear: one generator, its order
   detection_parameters               # CGAL's and the package's named parameters
   progress_and_cancellation          # CGAL's callback: progress, and a time budget
+  write_regions                      # the regions in a coloured PLY file
   stages_one_by_one                  # sampling, pairing and clustering, one call each
   baseline_beside_lie_algebra        # the paper's R^7 baseline through the same entry point
   lie_algebra_orbit)                 # the Lie-algebra core on a rotational orbit

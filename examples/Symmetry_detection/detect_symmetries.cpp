@@ -3,7 +3,7 @@
 // CGAL::Symmetry_detection::detect_symmetries() and writes what it found as
 // JSON (doc/Symmetry_detection/result-format.md) and as a table on standard output.
 //
-//   detect_symmetries [INPUT] [--json OUT.json] [--seed N] [--samples N]
+//   detect_symmetries [INPUT] [--json OUT.json] [--regions OUT.ply] [--regions-dir DIR] [--seed N] [--samples N]
 //                     [--threads N] [--no-reflections] [--no-orbits] [--no-group] [--rigid] [--quiet]
 //
 // With no INPUT it runs on a built-in scene and says which.
@@ -12,6 +12,8 @@
 #include "allocation_cap.h" // (while reading it)
 #include "default_scene.h"  // the built-in input
 #include "write_results.h"  // the table and the JSON
+
+#include <CGAL/Symmetry_detection/write_regions_PLY.h>
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
@@ -27,6 +29,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -46,7 +49,7 @@ namespace {
 
 struct Options
 {
-  std::string input, json;
+  std::string input, json, regions, regions_dir;
   unsigned seed = 0;
   std::size_t samples = SD::parameters::defaults::number_of_samples;
   int threads = 0;
@@ -108,6 +111,11 @@ Options parse(int argc, char** argv)
       if(!v)
         fail("option --json needs a file name (or - for standard output)");
       o.json = v;
+    } else if(a == "--regions" || a == "--regions-dir") {
+      const char* v = next();
+      if(!v)
+        fail("option " + a + " needs a " + (a == "--regions" ? "file name" : "directory"));
+      (a == "--regions" ? o.regions : o.regions_dir) = v;
     } else if(a == "--seed")
       o.seed = number<unsigned>(a, next());
     else if(a == "--samples") // pairing is quadratic in them: 10,000 took 39 s on an 89k-face mesh
@@ -126,6 +134,7 @@ Options parse(int argc, char** argv)
       o.quiet = true;
     else if(a == "--help" || a == "-h") {
       std::cout << "usage: detect_symmetries [INPUT.off|.ply|.obj|.stl|.xyz|.pwn] [--json OUT.json|-] [--seed N] [--samples N]\n"
+                   "                         [--regions OUT.ply] [--regions-dir DIR]\n"
                    "                         [--threads N] [--no-reflections] [--no-orbits] [--no-group] [--rigid] [--quiet]\n";
       std::exit(0);
     } else if(!a.empty() && a[0] == '-')
@@ -161,6 +170,31 @@ void write_file(const std::string& path, const std::string& text)
     std::remove(temporary.c_str());
     fail("cannot write " + path);
   }
+}
+
+// --regions: the input with the regions coloured (write_regions_PLY());
+// --regions-dir: one such file per symmetry, DIR/symmetry_K.ply (its region
+// and image only; its property `symmetry` is then 0)
+template <class Input, class InputNamedParameters, class Symmetry>
+void write_regions(const Input& input, const InputNamedParameters& input_np, const std::vector<Symmetry>& symmetries,
+                   const Options& options)
+{
+  auto ply = [&](const std::vector<Symmetry>& some) {
+    std::ostringstream os(std::ios::binary);
+    if(!SD::write_regions_PLY(os, input, some, input_np))
+      fail("cannot write the regions");
+    return os.str();
+  };
+  if(!options.regions.empty())
+    write_file(options.regions, ply(symmetries));
+  if(options.regions_dir.empty())
+    return;
+  std::error_code error;
+  std::filesystem::create_directories(options.regions_dir, error);
+  if(error)
+    fail("cannot create " + options.regions_dir + ": " + error.message());
+  for(std::size_t k = 0; k < symmetries.size(); ++k)
+    write_file(options.regions_dir + "/symmetry_" + std::to_string(k) + ".ply", ply({symmetries[k]}));
 }
 
 double ms_since(std::chrono::steady_clock::time_point start)
@@ -209,6 +243,7 @@ void run(const Input& input, const InputNamedParameters& input_np, const Options
   print_table(r);
   if(!options.json.empty())
     write_file(options.json, results_json(r));
+  write_regions(input, input_np, r.symmetries, options);
 }
 
 template <class R>
