@@ -9,9 +9,9 @@
 # with CGAL's preconditions on, as in a debug build. Left out, for CI's time
 # (minutes each to build, several times the suite's 11 minutes to run with
 # the sanitizers): the suites of the stages and of the detection
-# (test_detection, test_symmetries, test_orbits), and the command-line
-# program itself (its options, JSON and table writers, Ctrl-C), whose input
-# path and stages the fuzz replay covers.
+# (test_detection, test_symmetries, test_orbits), the examples, and the
+# command-line program itself (its options, JSON and table writers, Ctrl-C),
+# whose input path and stages the fuzz replay covers.
 #
 #   scripts/test_sanitized.sh [build|run]   (default: both; SANITIZE_JOBS=N, default 2)
 set -euo pipefail
@@ -30,6 +30,6 @@ if [ "$step" != build ]; then
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   # (the suites not built are listed as *_NOT_BUILT; the consumer project and
   # the documentation do not run the package's code; the command-line
-  # program is not built here)
-  ctest --test-dir build-sanitize --output-on-failure -j2 -E 'NOT_BUILT|consumer_project|documentation|command_line'
+  # program and the examples are not built here)
+  ctest --test-dir build-sanitize --output-on-failure -j2 -E 'NOT_BUILT|consumer_project|documentation|command_line|example_'
 fi

@@ -23,7 +23,15 @@ namespace Symmetry_detection {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 struct Symmetry_access;
+
+// What a symmetry made by no detection (default-constructed) remembers:
+// one shared set of empty statistics.
+inline const std::shared_ptr<const Detection_statistics>& no_detection()
+{
+  static const std::shared_ptr<const Detection_statistics> none = std::make_shared<const Detection_statistics>();
+  return none;
 }
+} // namespace internal
 /// \endcond
 
 /*!
@@ -136,7 +144,7 @@ private:
 
   internal::Symmetry_record m_record;
   std::vector<Face_descriptor> m_region;
-  std::shared_ptr<const Detection_statistics> m_detection = std::make_shared<Detection_statistics>();
+  std::shared_ptr<const Detection_statistics> m_detection = internal::no_detection();
 };
 
 /// \cond SKIP_IN_MANUAL

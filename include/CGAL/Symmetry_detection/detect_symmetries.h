@@ -342,8 +342,7 @@ template <class GeomTraits, class FaceDescriptor, class ElementOf, class OutputI
 OutputIterator publish(std::vector<Symmetry_record>&& found, const ElementOf& element, Detection_statistics&& stats,
                        OutputIterator out, const NamedParameters& np)
 {
-  Detection_statistics* statistics = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::statistics), static_cast<Detection_statistics*>(nullptr));
+  Detection_statistics* statistics = Pluggable<NamedParameters>::statistics(np);
   if(statistics)
     *statistics = stats;
   const std::shared_ptr<const Detection_statistics> detection = std::make_shared<const Detection_statistics>(std::move(stats));
@@ -415,7 +414,8 @@ its own votes (those with a sample on it) clustered alone with the same
 kernel and up to 16 of their modes extracted in the same way, until a map
 of copies reaches it; largest components first, until 4 in a row find
 none. Every threshold is relative to the input's
-invariant scale, so moving, rotating or scaling the input gives the same
+invariant scale, so moving, rotating or scaling the input gives (with the
+default `normalize_input`) the same
 symmetries, conjugated.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
