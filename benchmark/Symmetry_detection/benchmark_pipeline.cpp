@@ -4,7 +4,7 @@
 // mesh refined by sqrt(3) subdivision to about 10k, 100k and 1M faces, and
 // on a smooth wavy height field of 100k, 1M and 2M faces (a continuum of
 // near-symmetries); and the orbit stage: Orbit_ransac (k <= 3) on 10k, 50k
-// and 100k raw votes of a ring of 8 copies, and find_orbits() on the
+// and 100k raw votes of a ring of 8 copies, and detect_orbits() on the
 // symmetries detected there.
 // Usage: benchmark_pipeline [mesh.off]
 #include <CGAL/Symmetry_detection/detect_orbits.h>
@@ -136,7 +136,7 @@ int main(int argc, char** argv)
   std::vector<sd_test::Orbit> orbits;
   const auto t1 = std::chrono::steady_clock::now();
   SD::detect_orbits(symmetries, std::back_inserter(orbits));
-  std::printf("%-34s %9zu %12s %10zu %8.2f\n", "find_orbits on the symmetries", symmetries.size(), "all",
+  std::printf("%-34s %9zu %12s %10zu %8.2f\n", "detect_orbits on the symmetries", symmetries.size(), "all",
               orbits.size(), since(t1));
   return 0;
 }

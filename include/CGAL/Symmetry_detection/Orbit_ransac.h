@@ -45,7 +45,7 @@ least two inliers over the best lower one) is refined by least squares and
 its inliers removed; this repeats until no point is left, so the result is a
 partition of the points and needs no count of orbits. Whether a subspace is a
 discrete orbit (a lattice along it), a continuous one or no orbit at all is
-decided afterwards (`find_orbits()`).
+decided afterwards (`detect_orbits()`).
 
 When the number of possible hypotheses is at most `maximum_hypotheses`, all are
 tried (the result is then independent of the seed).

@@ -177,7 +177,7 @@ struct Shared_parts
 // a part (a necklace of n links) have n(n-1)/2 distinct symmetries, too many
 // for each to get enough votes of its own, but the voted ones span them:
 // their products, grown and refined like a mode, and measured by the same
-// tests, are added with no votes (`Symmetry::composed`), round after round
+// tests, are added with no votes (`Symmetry_record::composed`), round after round
 // until nothing new holds or `limit` symmetries are found (and at most
 // 2 `limit` products are grown in all), or the work is cancelled (`progress`,
 // asked before each product is grown; what was added is then incomplete).
