@@ -119,7 +119,7 @@ static void group_row(const std::string& file)
   SD::Detection_statistics stats;
   SD::detect_symmetries<Par>(m, std::back_inserter(detected), SD::parameters::statistics(&stats));
   std::vector<sd_test::Symmetry> symmetries;
-  SD::Symmetry_group group;
+  sd_test::Symmetry_group group;
   auto run = [&](const std::function<bool(double)>& callback) {
     symmetries = detected;
     group = SD::find_symmetry_group<Par>(m, symmetries, stats, CGAL::parameters::callback(callback));
@@ -128,7 +128,7 @@ static void group_row(const std::string& file)
             [&](double after, std::size_t& output) {
               bool refused;
               const double wait = latency(run, after, refused);
-              output = refused ? group.elements.size() + (symmetries.size() - detected.size()) : 0;
+              output = refused ? group.elements().size() + (symmetries.size() - detected.size()) : 0;
               return wait;
             });
 }

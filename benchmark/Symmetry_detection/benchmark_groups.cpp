@@ -55,13 +55,13 @@ int main(int argc, char** argv)
     std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
     SD::detect_symmetries<Par>(mesh, std::back_inserter(found), SD::parameters::statistics(&stats));
-    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(mesh, found, stats);
+    const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(mesh, found, stats);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     // read from the elements' matrices, as the test does
     auto in_group = [&](const Eigen::Matrix3d& Q) {
-      for(const SD::Symmetry_group::Element& e : group.elements)
-        if((e.matrix.topLeftCorner<3, 3>() - Q).norm() < 0.05 || (e.matrix.topLeftCorner<3, 3>() - Q.transpose()).norm() < 0.05)
+      for(const sd_test::Symmetry_group::Element& e : group.elements())
+        if((e.matrix().topLeftCorner<3, 3>() - Q).norm() < 0.05 || (e.matrix().topLeftCorner<3, 3>() - Q.transpose()).norm() < 0.05)
           return true;
       return false;
     };
@@ -70,11 +70,11 @@ int main(int argc, char** argv)
       planes += in_group(Eigen::Matrix3d::Identity() - 2 * n * n.transpose()) ? 1 : 0;
     for(const auto& a : truth.axes)
       rotations += in_group(Eigen::AngleAxisd(2 * M_PI / a.second, a.first).toRotationMatrix()) ? 1 : 0;
-    for(const SD::Symmetry_group::Element& e : group.elements)
-      confirmed += finder.holds(e.matrix) ? 1 : 0;
+    for(const sd_test::Symmetry_group::Element& e : group.elements())
+      confirmed += finder.holds(e.matrix()) ? 1 : 0;
     std::printf("%-26s %7zu %-32s %-8s %4zu/%-3zu %4zu/%-3zu %4zu/%-4zu %9.0f\n", file.c_str(), std::size_t(mesh.number_of_faces()),
-                bf.c_str(), group.name.c_str(), planes, truth.planes.size(), rotations, truth.axes.size(), confirmed,
-                group.elements.size(), ms);
+                bf.c_str(), group.name().c_str(), planes, truth.planes.size(), rotations, truth.axes.size(), confirmed,
+                group.elements().size(), ms);
     std::fflush(stdout);
   }
 }

@@ -81,7 +81,7 @@ int main(int argc, char** argv)
         matrices.push_back(s.matrix());
       const sd_test::Score score = sd_test::score(matrices, scene);
       const std::size_t detected = found.size();
-      const SD::Symmetry_group group = SD::find_symmetry_group<Par>(scene.mesh, found, stats);
+      const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(scene.mesh, found, stats);
       for(std::size_t k = detected; k < found.size(); ++k)
         matrices.push_back(found[k].matrix());
       const sd_test::Score completed = sd_test::score(matrices, scene);
@@ -93,7 +93,7 @@ int main(int argc, char** argv)
       std::printf("%-8s %6.2f %7zu %7zu %4zu (%3.0f%%) %8.0f%% %6zu %8zu %10zu %9.0f  %-30s %6.0f%% %-6s %9.0f%% %8.0f%% %8.0f\n",
                   named.first.c_str(), level, static_cast<std::size_t>(num_faces(scene.mesh)), score.truths, score.found,
                   100 * score.recall(), 100 * score.precision(), detected, stats.samples, stats.number_of_neighbors,
-                  ms, stages, 100 * completed.recall(), group.name.c_str(), 100 * scan.recall(), 100 * scan.precision(),
+                  ms, stages, 100 * completed.recall(), group.name().c_str(), 100 * scan.recall(), 100 * scan.precision(),
                   scan_ms);
       std::fflush(stdout);
     }

@@ -73,12 +73,12 @@ static void row(const std::string& name, const Mesh& m)
   SD::detect_symmetries<Par>(m, std::back_inserter(found), SD::parameters::statistics(&stats));
   const double detection = since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  const SD::Symmetry_group group = SD::find_symmetry_group<Par>(m, found, stats);
+  const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(m, found, stats);
   const double group_ms = since(t1), total = detection + group_ms;
   std::printf("%-24s %9zu %8zu %9zu %7.0f %7.0f %7.0f %7.0f %7.0f %7.0f %8.0f %6.1f %6zu %-5s\n", name.c_str(),
               static_cast<std::size_t>(num_faces(m)), stats.samples, stats.transformations, floor_time,
               stats.timings_ms[0], stats.timings_ms[1], stats.timings_ms[2], stats.timings_ms[3], group_ms, total,
-              floor_time > 0 ? total / floor_time : 0., found.size(), group.name.c_str());
+              floor_time > 0 ? total / floor_time : 0., found.size(), group.name().c_str());
 }
 
 int main(int argc, char** argv)

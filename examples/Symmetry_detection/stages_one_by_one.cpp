@@ -1,8 +1,10 @@
 // The stages of detect_symmetries(), called one by one: sampling with local
-// frames, pairing into votes, clustering by mean shift. A mode of the votes
-// is a point of the Lie algebra, in the normalised coordinates of the votes:
-// the map's exp and the cloud's normalisation give it back in the input's
-// coordinates (detect_symmetries() then extracts its region and refines it).
+// frames, pairing into votes, clustering by mean shift, and the extraction
+// of the modes' symmetries. A mode of the votes is a point of the Lie
+// algebra, in the normalised coordinates of the votes: the map's exp and the
+// cloud's normalisation give it back in the input's coordinates; the
+// extraction grows its region and refines it. With the same named parameters
+// throughout, the stages give what detect_symmetries() gives.
 //
 //   stages_one_by_one [mesh.off]   (default: CGAL's data set, meshes/fandisk.off)
 
@@ -12,6 +14,8 @@
 
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/extract_symmetries.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 
@@ -58,5 +62,22 @@ int main(int argc, char** argv)
     std::cout << "mode " << k << ": " << c.members.size() << " votes, " << (c.mirrored ? "mirrored, " : "")
               << "transformation\n" << T << "\n";
   }
-  return 0;
+
+  // 4. the symmetries of the modes, with their regions
+  typedef SD::Symmetry<K, boost::graph_traits<Mesh>::face_descriptor> Symmetry;
+  std::vector<Symmetry> symmetries;
+  SD::extract_symmetries<Tag>(mesh, samples, cloud, clusters, std::back_inserter(symmetries));
+  std::cout << symmetries.size() << " symmetries\n";
+  for(const Symmetry& s : symmetries)
+    std::cout << "  " << SD::to_string(s.kind()) << ", " << s.votes() << " votes, on " << 100 * s.area_ratio()
+              << "% of the area\n";
+
+  // the same as the whole pipeline
+  std::vector<Symmetry> at_once;
+  SD::detect_symmetries<Tag>(mesh, std::back_inserter(at_once));
+  bool same = at_once.size() == symmetries.size();
+  for(std::size_t k = 0; same && k < symmetries.size(); ++k)
+    same = at_once[k].votes() == symmetries[k].votes() && at_once[k].region() == symmetries[k].region();
+  std::cout << "detect_symmetries() gives " << (same ? "the same" : "other") << " symmetries\n";
+  return same ? 0 : 1;
 }

@@ -39,7 +39,7 @@ struct Results
   SD::Detection_statistics stats;
   std::vector<Symmetry> symmetries;
   std::vector<Orbit> orbits;
-  SD::Symmetry_group group;
+  SD::Symmetry_group<typename Symmetry::Geom_traits> group;
   double orbits_ms = 0, group_ms = 0, total_ms = 0;
 };
 
@@ -118,14 +118,14 @@ void print_table(const R& r)
   }
   if(r.group_asked) {
     std::string generators;
-    for(std::size_t g : r.group.generators)
+    for(std::size_t g : r.group.generators())
       generators += (generators.empty() ? "" : ",") + std::to_string(g);
     std::size_t composed = 0;
     for(const auto& s : r.symmetries)
       composed += s.is_composed() ? 1 : 0;
     std::printf("group %s: %s%zu elements about (%.3g %.3g %.3g), generators %s; %zu found by composition (comp.)\n",
-                r.group.name.c_str(), r.group.continuous ? "continuous, " : "", r.group.order, r.group.center.x(),
-                r.group.center.y(), r.group.center.z(), generators.empty() ? "none" : generators.c_str(), composed);
+                r.group.name().c_str(), r.group.is_continuous() ? "continuous, " : "", r.group.order(),
+                r.group.center().x(), r.group.center().y(), r.group.center().z(), generators.empty() ? "none" : generators.c_str(), composed);
   }
 }
 
@@ -221,12 +221,12 @@ Json orbit_json(std::size_t id, const Orbit& o)
 template <class R>
 Json group_json(const R& r)
 {
-  Json j{{"name", r.group.name}, {"order", r.group.order}, {"continuous", r.group.continuous},
-         {"center", json_of(r.group.center)}, {"generators", r.group.generators}};
+  Json j{{"name", r.group.name()}, {"order", r.group.order()}, {"continuous", r.group.is_continuous()},
+         {"center", json_of_vector(r.group.center())}, {"generators", r.group.generators()}};
   j["elements"] = Json::array();
-  for(const SD::Symmetry_group::Element& x : r.group.elements)
-    j["elements"].push_back(Json{{"symmetry", x.symmetry}, {"inverse", x.inverse},
-                                 {"type", SD::to_string(r.symmetries[x.symmetry].kind())}, {"matrix", json_of(x.matrix)}});
+  for(const auto& x : r.group.elements())
+    j["elements"].push_back(Json{{"symmetry", x.symmetry()}, {"inverse", x.is_inverse()},
+                                 {"type", SD::to_string(r.symmetries[x.symmetry()].kind())}, {"matrix", json_of(x.matrix())}});
   return j;
 }
 

@@ -21,6 +21,7 @@
 #include <CGAL/Symmetry_detection/Symmetry_kind.h>
 #include <CGAL/Symmetry_detection/Detection_statistics.h>
 #include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/extract_symmetries.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/Orbit_kind.h>
 #include <CGAL/Symmetry_detection/Orbit.h>

@@ -7,6 +7,7 @@
 
 #include <CGAL/Symmetry_detection/Orbit.h>
 #include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/Symmetry_group.h>
 
 #include <Eigen/Core>
 
@@ -18,6 +19,7 @@ namespace sd_test {
 typedef CGAL::Symmetry_detection::Symmetry<K, Mesh::Face_index> Symmetry; // on a mesh
 typedef CGAL::Symmetry_detection::Symmetry<K, std::size_t> Point_symmetry; // on a vector of points
 typedef CGAL::Symmetry_detection::Orbit<K> Orbit;
+typedef CGAL::Symmetry_detection::Symmetry_group<K> Symmetry_group;
 
 // the symmetries detect_symmetries() gives on an input: a mesh, or a vector of points
 template <class Input>

@@ -4,7 +4,7 @@
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
-#include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/internal/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/surface_cells.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/surface_components.h>

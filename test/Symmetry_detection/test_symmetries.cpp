@@ -5,6 +5,7 @@
 #include <CGAL/Symmetry_detection/Weighted_euclidean_metric.h>
 #include <CGAL/Symmetry_detection/detect_orbits.h>
 #include <CGAL/Symmetry_detection/detect_symmetries.h>
+#include <CGAL/Symmetry_detection/extract_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 #include <CGAL/Symmetry_detection/orient_normals.h>
 
@@ -202,6 +203,278 @@ TEST(DetectSymmetries, PluggedMapMetricAndNormalisationEachChangeTheVoting)
   EXPECT_NE(kernel_size(SDP::metric(SD::Adjoint_invariant_metric<>(1., 1., 10., 0.02), SDP::random_seed(1)), "gamma 10"),
             plain);
   EXPECT_NE(kernel_size(SDP::normalize_input(false, SDP::random_seed(1)), "input coordinates"), plain);
+}
+
+TEST(DetectSymmetries, TheStagesOneByOneGiveWhatThePipelineGives)
+{
+  // extract_symmetries() after sample_surface(), pair_samples() and
+  // cluster_transformations(), with the same named parameters: the same
+  // symmetries (matrices, regions, votes) and the same statistics of the
+  // extraction as detect_symmetries(), as placed and under a similarity,
+  // on a mesh and on a point set
+  const Copies_scene scene(41, random_placements(42, 3));
+  sd_test::Random rnd(46);
+  for(int trial = 0; trial < 2; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Mesh mesh = sd_test::transformed(scene.mesh, sd_test::trial_placement(rnd, trial, 2., 1000.));
+    const auto np = SDP::random_seed(3);
+    std::vector<sd_test::Symmetry> at_once, by_stages;
+    SD::Detection_statistics all, last;
+    SD::detect_symmetries<Par>(mesh, std::back_inserter(at_once), SDP::statistics(&all, np));
+    const SD::Sample_set samples = SD::sample_surface<Par>(mesh, np);
+    const SD::Transformation_cloud cloud = SD::pair_samples<Par>(samples, np);
+    const std::vector<SD::Cluster> clusters = SD::cluster_transformations<Par>(cloud, np);
+    SD::extract_symmetries<Par>(mesh, samples, cloud, clusters, std::back_inserter(by_stages), SDP::statistics(&last, np));
+    ASSERT_GE(at_once.size(), 3u);
+    ASSERT_EQ(by_stages.size(), at_once.size());
+    for(std::size_t k = 0; k < at_once.size(); ++k) {
+      EXPECT_EQ(by_stages[k].matrix(), at_once[k].matrix());
+      EXPECT_EQ(by_stages[k].region(), at_once[k].region());
+      EXPECT_EQ(by_stages[k].votes(), at_once[k].votes());
+    }
+    EXPECT_EQ(last.tolerance, all.tolerance);
+    EXPECT_EQ(last.kernel_size, all.kernel_size);
+    EXPECT_EQ(last.clusters, all.clusters);
+    EXPECT_EQ(last.normalization, all.normalization);
+    // the orbits read the stage's statistics as they read the pipeline's
+    std::vector<sd_test::Orbit> orbits_at_once, orbits_by_stages;
+    SD::detect_orbits(at_once, std::back_inserter(orbits_at_once));
+    SD::detect_orbits(by_stages, std::back_inserter(orbits_by_stages));
+    EXPECT_EQ(orbits_by_stages.size(), orbits_at_once.size());
+  }
+  const std::vector<Point_with_normal> points = scan_of(scene.mesh);
+  std::vector<sd_test::Point_symmetry> at_once, by_stages;
+  SD::detect_symmetries<Par>(points, std::back_inserter(at_once), scan_maps);
+  const SD::Sample_set samples = SD::sample_surface<Par>(points, scan_maps);
+  const SD::Transformation_cloud cloud = SD::pair_samples<Par>(samples);
+  SD::extract_symmetries<Par>(points, samples, cloud, SD::cluster_transformations<Par>(cloud),
+                              std::back_inserter(by_stages), scan_maps);
+  ASSERT_GE(at_once.size(), 3u);
+  ASSERT_EQ(by_stages.size(), at_once.size());
+  for(std::size_t k = 0; k < at_once.size(); ++k)
+    EXPECT_EQ(by_stages[k].region(), at_once[k].region());
+}
+
+TEST(DetectSymmetries, TheToleranceParametersSetTheToleranceAndTheNoiseTest)
+{
+  // The tolerance is hypot(r s, f nu) for the ratio r, the scale s, the
+  // factor f and the noise level nu, and the noise sets it when f nu > r s / 2,
+  // which the group stage reads: each parameter has its effect, and the
+  // true symmetries hold with each but the noise's term dropped under noise
+  const Copies_scene scene(41, random_placements(42, 3));
+  const Mesh noisy = sd_test::with_noise(scene.mesh, 0.5, 47);
+  auto run = [&](const Mesh& mesh, const auto& np, const std::string& what, bool found_expected = true) {
+    SCOPED_TRACE(what);
+    std::vector<sd_test::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(mesh, std::back_inserter(found), SDP::statistics(&stats, np));
+    if(found_expected)
+      expect_top_results_are(found, scene, Eigen::Matrix4d::Identity(), 0.01);
+    EXPECT_GT(stats.scale, 0.);
+    return stats;
+  };
+  const SD::Detection_statistics clean = run(scene.mesh, SDP::random_seed(1), "clean");
+  EXPECT_NEAR(clean.tolerance, std::hypot(0.01 * clean.scale, 3. * clean.noise_level), 1e-12 * clean.scale);
+  EXPECT_FALSE(clean.noise_sets_tolerance);
+  const SD::Detection_statistics wider = run(scene.mesh, SDP::distance_tolerance_ratio(0.02, SDP::random_seed(1)), "ratio 0.02");
+  EXPECT_NEAR(wider.tolerance, std::hypot(0.02 * wider.scale, 3. * wider.noise_level), 1e-12 * wider.scale);
+  EXPECT_GT(wider.tolerance, 1.5 * clean.tolerance);
+
+  const SD::Detection_statistics rough = run(noisy, SDP::random_seed(1), "half an edge of noise");
+  EXPECT_TRUE(rough.noise_sets_tolerance);
+  EXPECT_GT(rough.tolerance, 1.5 * clean.tolerance);
+  const SD::Detection_statistics unweighted =
+      run(noisy, SDP::noise_tolerance_factor(0., SDP::random_seed(1)), "half an edge of noise, factor 0", false);
+  EXPECT_FALSE(unweighted.noise_sets_tolerance);
+  EXPECT_NEAR(unweighted.tolerance, 0.01 * unweighted.scale, 1e-12 * unweighted.scale);
+
+  const Mesh mesh = sd_test::torus(2, 1, 12, 6);
+  std::vector<sd_test::Symmetry> found;
+  for(double r : {0., -0.01, 1.5})
+    sd_test::expect_precondition(
+        [&] { SD::detect_symmetries(mesh, std::back_inserter(found), SDP::distance_tolerance_ratio(r)); },
+        "detect_symmetries: distance_tolerance_ratio must be in (0, 1]");
+  for(double f : {-1., 1000.})
+    sd_test::expect_precondition(
+        [&] { SD::detect_symmetries(mesh, std::back_inserter(found), SDP::noise_tolerance_factor(f)); },
+        "detect_symmetries: noise_tolerance_factor must be in [0, 100]");
+  EXPECT_TRUE(found.empty());
+}
+
+namespace {
+
+// a blob placed by A and its image under T (reversed if T reverses
+// orientation): one symmetry, T, from the first copy to the second
+sd_test::Scene pair_scene(unsigned seed, const Eigen::Matrix4d& A, const Eigen::Matrix4d& T)
+{
+  const Mesh shape = sd_test::transformed(sd_test::blob(seed), A);
+  Mesh image = sd_test::transformed(shape, T);
+  if(T.topLeftCorner<3, 3>().determinant() < 0)
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(image);
+  sd_test::Scene s;
+  s.mesh = shape;
+  s.mesh.join(image);
+  s.add_truth(T, points_of(shape));
+  return s;
+}
+
+Eigen::Matrix4d linear(const Eigen::Matrix3d& Q, const Eigen::Vector3d& t = Eigen::Vector3d::Zero())
+{
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Q;
+  T.topRightCorner<3, 1>() = t;
+  return T;
+}
+
+} // namespace
+
+TEST(DetectSymmetries, EveryKindOfSymmetryIsFoundAsItsKind)
+{
+  // Two copies of a blob, the second the first's image under a transformation
+  // of each kind: it is found, as that kind, with the geometry of its kind
+  // (plane, axis, angle, scale, translation, centre), as placed and under a
+  // random similarity (conjugated)
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d Rx = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d Mx = Eigen::Vector3d(-1, 1, 1).asDiagonal(), My = Eigen::Vector3d(1, -1, 1).asDiagonal(),
+                        Mz = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  const Eigen::Matrix3d Ry = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  struct Case { SD::Symmetry_kind kind; Eigen::Matrix4d placement, T; };
+  const Eigen::Matrix4d at_origin = Eigen::Matrix4d::Identity();
+  const std::vector<Case> cases = {
+      {SD::Symmetry_kind::reflection, at_origin, linear(Mx, Eigen::Vector3d(4, 0, 0))},
+      {SD::Symmetry_kind::rotation, at_origin, linear(Rz, Eigen::Vector3d(2, 2, 0) - Rz * Eigen::Vector3d(2, 2, 0))},
+      {SD::Symmetry_kind::translation, at_origin, linear(I, Eigen::Vector3d(4, 0, 0))},
+      {SD::Symmetry_kind::screw, at_origin, linear(Rx, Eigen::Vector3d(4, 0, 0))},
+      {SD::Symmetry_kind::glide_reflection, at_origin, linear(My, Eigen::Vector3d(4, 0, 0))},
+      {SD::Symmetry_kind::rotoreflection, sd_test::translation(Eigen::Vector3d(3, 0, 1)), linear(Mz * Rz)},
+      {SD::Symmetry_kind::point_reflection, sd_test::translation(Eigen::Vector3d(2.5, 0.5, 0.3)), linear(-I)},
+      {SD::Symmetry_kind::similarity, at_origin, linear(1.5 * Ry, Eigen::Vector3d(5, 0, 0))}};
+  sd_test::Random rnd(48);
+  for(const Case& c : cases) {
+    const sd_test::Scene scene = pair_scene(49, c.placement, c.T);
+    for(int trial = 0; trial < 2; ++trial) {
+      SCOPED_TRACE(SD::to_string(c.kind) + ", trial " + std::to_string(trial));
+      const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 1000.);
+      const sd_test::Scene moved = scene.transformed_by(F);
+      const auto found = detect(moved.mesh);
+      const sd_test::Truth& truth = moved.truth.front();
+      const double diag = diagonal(moved.mesh);
+      const sd_test::Symmetry* match = nullptr;
+      for(const sd_test::Symmetry& s : found)
+        if(!match && point_error(s.matrix(), truth.matrix, truth.source) < 0.005 * diag)
+          match = &s;
+      ASSERT_NE(match, nullptr) << found.size() << " symmetries";
+      EXPECT_EQ(match->kind(), c.kind);
+      EXPECT_GT(match->area_ratio(), 0.25);
+      const double w = std::cbrt(std::abs(F.topLeftCorner<3, 3>().determinant()));
+      const Eigen::Matrix3d R = F.topLeftCorner<3, 3>() / w;
+      auto image = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d((F * p.homogeneous()).head<3>()); };
+      switch(c.kind) {
+      case SD::Symmetry_kind::reflection:
+      case SD::Symmetry_kind::glide_reflection: {
+        ASSERT_TRUE(match->plane());
+        const Eigen::Vector3d n = R * (c.kind == SD::Symmetry_kind::reflection ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+        EXPECT_GT(std::abs(sd_test::plane_normal(*match).dot(n)), 0.999);
+        const Eigen::Vector3d on_plane = image(c.kind == SD::Symmetry_kind::reflection ? Eigen::Vector3d(2, 0, 0) : Eigen::Vector3d::Zero());
+        EXPECT_LT(std::abs((sd_test::plane_point(*match) - on_plane).dot(n)), 0.005 * diag);
+        const double slide = sd_test::eigen(match->translation()).norm();
+        EXPECT_NEAR(slide, c.kind == SD::Symmetry_kind::reflection ? 0. : 4. * w, 0.01 * diag);
+        break;
+      }
+      case SD::Symmetry_kind::rotation:
+      case SD::Symmetry_kind::screw:
+      case SD::Symmetry_kind::rotoreflection: {
+        ASSERT_TRUE(match->axis());
+        const Eigen::Vector3d d = R * (c.kind == SD::Symmetry_kind::screw ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ());
+        EXPECT_GT(std::abs(sd_test::axis_direction(*match).dot(d)), 0.999);
+        EXPECT_NEAR(match->angle(), M_PI / 2, 0.01);
+        const Eigen::Vector3d on_axis = image(c.kind == SD::Symmetry_kind::rotation ? Eigen::Vector3d(2, 2, 0) : Eigen::Vector3d::Zero());
+        const Eigen::Vector3d off = sd_test::axis_point(*match) - on_axis;
+        EXPECT_LT((off - off.dot(d) * d).norm(), 0.005 * diag);
+        if(c.kind == SD::Symmetry_kind::screw) {
+          EXPECT_NEAR(std::abs(sd_test::eigen(match->translation()).dot(d)), 4. * w, 0.01 * diag);
+        }
+        break;
+      }
+      case SD::Symmetry_kind::translation:
+        EXPECT_LT((sd_test::eigen(match->translation()).cwiseAbs() - (R * Eigen::Vector3d(4, 0, 0) * w).cwiseAbs()).norm(), 0.005 * diag);
+        break;
+      case SD::Symmetry_kind::point_reflection:
+        ASSERT_TRUE(match->center());
+        EXPECT_LT((sd_test::eigen(*match->center()) - image(Eigen::Vector3d::Zero())).norm(), 0.005 * diag);
+        break;
+      default:
+        EXPECT_NEAR(std::max(match->scale(), 1. / match->scale()), 1.5, 0.02);
+        break;
+      }
+    }
+  }
+}
+
+TEST(DetectSymmetries, EachParameterOfTheStagesHasItsEffect)
+{
+  // The parameters that no other test varies, on three rigid copies and a
+  // mirror pair: each changes what it names
+  const Copies_scene scene(41, random_placements(42, 3));
+  auto run = [&](const Mesh& mesh, const auto& np) {
+    std::vector<sd_test::Symmetry> found;
+    SD::Detection_statistics stats;
+    SD::detect_symmetries<Par>(mesh, std::back_inserter(found), SDP::statistics(&stats, np));
+    return std::make_pair(found, stats);
+  };
+  const auto plain = run(scene.mesh, SDP::random_seed(1));
+  ASSERT_GE(plain.first.size(), 3u);
+  // the most reported
+  EXPECT_EQ(run(scene.mesh, SDP::maximum_number_of_symmetries(2, SDP::random_seed(1))).first.size(), 2u);
+  // the smallest region kept: each copy is a third of the area
+  for(const sd_test::Symmetry& s : run(scene.mesh, SDP::minimum_area_ratio(0.5, SDP::random_seed(1))).first)
+    EXPECT_GE(s.area_ratio(), 0.5);
+  // the curvature test of the pairing: fewer votes when tighter
+  const auto tight = run(scene.mesh, SDP::curvature_tolerance(0.03, SDP::random_seed(1)));
+  EXPECT_LT(tight.second.transformations, plain.second.transformations);
+  EXPECT_EQ(tight.second.samples, plain.second.samples);
+  // the flatness pruning of the sampling: fewer samples kept when higher
+  EXPECT_LT(run(scene.mesh, SDP::flatness_threshold(1., SDP::random_seed(1))).second.samples, plain.second.samples);
+  // the mirrored copy: a mirror pair's reflection, or none without it
+  const sd_test::Scene mirror = sd_test::mirror_scene(43);
+  auto reverses = [](const std::vector<sd_test::Symmetry>& found) {
+    return std::count_if(found.begin(), found.end(),
+                         [](const sd_test::Symmetry& s) { return s.matrix().topLeftCorner<3, 3>().determinant() < 0; });
+  };
+  EXPECT_GT(reverses(run(mirror.mesh, SDP::random_seed(1)).first), 0);
+  EXPECT_EQ(reverses(run(mirror.mesh, SDP::reflections(false, SDP::random_seed(1))).first), 0);
+  // the kernel of the results: another one than the points', the same transformations
+  typedef CGAL::Simple_cartesian<double> Other;
+  std::vector<SD::Symmetry<Other, Mesh::Face_index> > in_other;
+  SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(in_other), SDP::geom_traits(Other()).random_seed(1));
+  ASSERT_EQ(in_other.size(), plain.first.size());
+  for(std::size_t k = 0; k < in_other.size(); ++k) {
+    const Other::Aff_transformation_3 A = in_other[k].transformation();
+    EXPECT_DOUBLE_EQ(A.m(0, 3), plain.first[k].matrix()(0, 3));
+  }
+}
+
+TEST(FindSymmetryGroup, TheGlobalAreaRatioIsTheSmallestRegionOfAnElement)
+{
+  // six copies of a ring of eight: the turn by 45 degrees maps five of them
+  // onto others (83% of the area), its powers at least four (67%), so the
+  // default 85% gives no group, and 60% gives C8 about the ring's axis
+  sd_test::Random rnd(56);
+  const Eigen::Vector3d axis = rnd.unit_vector(), c = rnd.in_ball(10.);
+  const Mesh ring = sd_test::copies(sd_test::blob(57), sd_test::powers(sd_test::screw(axis, c, 2 * M_PI / 8, 0), 6,
+                                                                        sd_test::rigid(rnd.rotation(), c + axis.unitOrthogonal() * 4.)));
+  std::vector<sd_test::Symmetry> found;
+  SD::Detection_statistics stats;
+  SD::detect_symmetries<Par>(ring, std::back_inserter(found), SDP::statistics(&stats));
+  std::vector<sd_test::Symmetry> given = found;
+  EXPECT_EQ(SD::find_symmetry_group<Par>(ring, given, stats).name(), "C1");
+  given = found;
+  const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(ring, given, stats, SDP::global_area_ratio(0.6));
+  EXPECT_EQ(group.name(), "C8");
+  const Eigen::Vector3d off = sd_test::eigen(group.center()) - c;
+  EXPECT_LT((off - off.dot(axis) * axis).norm(), 0.01 * diagonal(ring));
 }
 
 // three copies of a shape at scales 1, 1.15 and 1.3, randomly turned and placed
@@ -514,11 +787,11 @@ TEST(DetectSymmetries, RealGearFromCgalDataSet)
     EXPECT_TRUE(order10) << "rotational orbit of order 10, trial " << trial;
     // the group closes what the votes found: 10 rotations, 10 two-fold axes,
     // 11 mirror planes, the inversion and the rotoreflections
-    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
-    EXPECT_EQ(group.name, "D10h") << "trial " << trial;
-    EXPECT_EQ(group.order, 40u) << "trial " << trial;
-    for(const SD::Symmetry_group::Element& e : group.elements)
-      EXPECT_GT(fraction_mapped(moved, e.matrix), 0.95) << SD::to_string(found[e.symmetry].kind()) << ", trial " << trial;
+    const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+    EXPECT_EQ(group.name(), "D10h") << "trial " << trial;
+    EXPECT_EQ(group.order(), 40u) << "trial " << trial;
+    for(const sd_test::Symmetry_group::Element& e : group.elements())
+      EXPECT_GT(fraction_mapped(moved, e.matrix()), 0.95) << SD::to_string(found[e.symmetry()].kind()) << ", trial " << trial;
   }
 }
 
@@ -703,12 +976,12 @@ namespace {
 
 // The point groups of the scene with `edges` mean edge lengths of noise in
 // the placements of noise_trials(), each with its similarity.
-std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(const sd_test::Scene& clean, double edges,
+std::vector<std::pair<sd_test::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(const sd_test::Scene& clean, double edges,
                                                                                unsigned seed)
 {
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
-  std::vector<std::pair<SD::Symmetry_group, Eigen::Matrix4d>> out;
+  std::vector<std::pair<sd_test::Symmetry_group, Eigen::Matrix4d>> out;
   for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
     const sd_test::Scene scene = noisy.transformed_by(F);
@@ -732,7 +1005,7 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   // mapping 78% at 5.5 times the rotations' RMS error.
   for(double edges : {0., 0.5})
     for(const auto& result : groups_under_noise(sd_test::ring_scene(48, 8), edges, 105))
-      EXPECT_EQ(result.first.name, "C8") << edges << " edges";
+      EXPECT_EQ(result.first.name(), "C8") << edges << " edges";
   {
     // the probes follow `random_seed`; the group does not depend on it
     const Mesh ring = sd_test::ring_scene(48, 8).mesh;
@@ -741,7 +1014,7 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
     SD::detect_symmetries<Par>(ring, std::back_inserter(found), SDP::statistics(&stats));
     for(unsigned seed : {1u, 2u}) {
       std::vector<sd_test::Symmetry> symmetries = found;
-      EXPECT_EQ(SD::find_symmetry_group<Par>(ring, symmetries, stats, CGAL::parameters::random_seed(seed)).name, "C8")
+      EXPECT_EQ(SD::find_symmetry_group<Par>(ring, symmetries, stats, CGAL::parameters::random_seed(seed)).name(), "C8")
           << "seed " << seed;
     }
   }
@@ -751,19 +1024,19 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   // the detection keeps (see above) may be there.
   for(double edges : {0.5, 1.})
     for(const auto& result : groups_under_noise(sd_test::gear_scene(18), edges, 110)) {
-      const SD::Symmetry_group& group = result.first;
+      const sd_test::Symmetry_group& group = result.first;
       const Eigen::Matrix3d L = result.second.topLeftCorner<3, 3>();
       const Eigen::Vector3d axis = (L * Eigen::Vector3d::UnitZ()).normalized();
-      EXPECT_FALSE(group.continuous) << edges << " edges";
+      EXPECT_FALSE(group.is_continuous()) << edges << " edges";
       std::vector<char> turns(18, 0);
-      for(const SD::Symmetry_group::Element& e : group.elements) {
-        const Eigen::Matrix3d Q = e.matrix.topLeftCorner<3, 3>();
-        EXPECT_GT((Q * axis).dot(axis), 0.999) << edges << " edges, " << group.name;
+      for(const sd_test::Symmetry_group::Element& e : group.elements()) {
+        const Eigen::Matrix3d Q = e.matrix().topLeftCorner<3, 3>();
+        EXPECT_GT((Q * axis).dot(axis), 0.999) << edges << " edges, " << group.name();
         for(int k = 1; k < 18; ++k)
           if((Q - Eigen::AngleAxisd(2 * M_PI * k / 18, axis).toRotationMatrix()).norm() < 0.05)
             turns[k] = 1;
       }
-      EXPECT_EQ(std::count(turns.begin(), turns.end(), 1), 17) << edges << " edges, " << group.name;
+      EXPECT_EQ(std::count(turns.begin(), turns.end(), 1), 17) << edges << " edges, " << group.name();
     }
 }
 
@@ -918,21 +1191,21 @@ Mesh read_cgal_mesh(const std::string& file)
 // Whether an element of the group is the reflection through the plane of
 // normal n, or the rotation by 2 pi / order about d (read from the
 // element's matrix, not from the package's classification).
-bool has_plane(const SD::Symmetry_group& group, const Eigen::Vector3d& n)
+bool has_plane(const sd_test::Symmetry_group& group, const Eigen::Vector3d& n)
 {
   const Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity() - 2 * n * n.transpose();
-  for(const SD::Symmetry_group::Element& e : group.elements)
-    if((e.matrix.topLeftCorner<3, 3>() - mirror).norm() < 0.05)
+  for(const sd_test::Symmetry_group::Element& e : group.elements())
+    if((e.matrix().topLeftCorner<3, 3>() - mirror).norm() < 0.05)
       return true;
   return false;
 }
 
-bool has_rotation(const SD::Symmetry_group& group, const Eigen::Vector3d& d, int order)
+bool has_rotation(const sd_test::Symmetry_group& group, const Eigen::Vector3d& d, int order)
 {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(2 * M_PI / order, d).toRotationMatrix();
-  for(const SD::Symmetry_group::Element& e : group.elements)
+  for(const sd_test::Symmetry_group::Element& e : group.elements())
     for(const Eigen::Matrix3d& Q : {R, Eigen::Matrix3d(R.transpose())})
-      if((e.matrix.topLeftCorner<3, 3>() - Q).norm() < 0.05)
+      if((e.matrix().topLeftCorner<3, 3>() - Q).norm() < 0.05)
         return true;
   return false;
 }
@@ -960,11 +1233,11 @@ void expect_brute_force_group_is_found(const Mesh& mesh, const std::string& name
     std::vector<sd_test::Symmetry> found;
     SD::Detection_statistics stats;
     SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::statistics(&stats));
-    const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
-    EXPECT_EQ(group.name, name) << "trial " << trial;
-    EXPECT_EQ(group.elements.size() + 1, group.order);
-    if(group.order > 1) {
-      EXPECT_LT((group.center - (F * truth.center.homogeneous()).head<3>()).norm(), 0.01 * diagonal(moved))
+    const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+    EXPECT_EQ(group.name(), name) << "trial " << trial;
+    EXPECT_EQ(group.elements().size() + 1, group.order());
+    if(group.order() > 1) {
+      EXPECT_LT((sd_test::eigen(group.center()) - (F * truth.center.homogeneous()).head<3>()).norm(), 0.01 * diagonal(moved))
           << "trial " << trial;
     }
     for(const Eigen::Vector3d& n : truth.planes)
@@ -974,8 +1247,8 @@ void expect_brute_force_group_is_found(const Mesh& mesh, const std::string& name
           << a.second << "-fold axis " << a.first.transpose() << ", trial " << trial;
     // and every element claimed maps the input onto itself, by the brute force's check
     const sd_test::Brute_force_group_finder check(moved, tolerance);
-    for(const SD::Symmetry_group::Element& e : group.elements)
-      EXPECT_TRUE(check.holds(e.matrix)) << SD::to_string(found[e.symmetry].kind()) << ", trial " << trial;
+    for(const sd_test::Symmetry_group::Element& e : group.elements())
+      EXPECT_TRUE(check.holds(e.matrix())) << SD::to_string(found[e.symmetry()].kind()) << ", trial " << trial;
   }
 }
 
@@ -1042,8 +1315,8 @@ TEST(FindSymmetryGroup, CallbackCancelsAtAnyCallAndLeavesTheSymmetries)
   std::vector<sd_test::Symmetry> detected;
   SD::detect_symmetries<Par>(mesh, std::back_inserter(detected), SDP::statistics(&stats, CGAL::parameters::random_seed(1)));
   std::vector<sd_test::Symmetry> completed = detected;
-  const SD::Symmetry_group expected = SD::find_symmetry_group<Par>(mesh, completed, stats);
-  ASSERT_EQ(expected.name, "Oh");
+  const sd_test::Symmetry_group expected = SD::find_symmetry_group<Par>(mesh, completed, stats);
+  ASSERT_EQ(expected.name(), "Oh");
   ASSERT_GT(completed.size(), detected.size());
   std::vector<double> reported;
   const std::size_t never = std::numeric_limits<std::size_t>::max();
@@ -1060,19 +1333,19 @@ TEST(FindSymmetryGroup, CallbackCancelsAtAnyCallAndLeavesTheSymmetries)
     })));
   };
   std::size_t after = 0;
-  const SD::Symmetry_group full_group = run(never, after);
-  EXPECT_EQ(full_group.name, expected.name);
-  EXPECT_EQ(full_group.order, expected.order);
-  EXPECT_EQ(full_group.elements.size(), expected.elements.size());
+  const sd_test::Symmetry_group full_group = run(never, after);
+  EXPECT_EQ(full_group.name(), expected.name());
+  EXPECT_EQ(full_group.order(), expected.order());
+  EXPECT_EQ(full_group.elements().size(), expected.elements().size());
   EXPECT_EQ(symmetries.size(), completed.size());
   const std::vector<double> full = reported;
   ASSERT_GE(full.size(), 1u);
   EXPECT_EQ(full.back(), 1.);
   EXPECT_TRUE(std::is_sorted(full.begin(), full.end()));
   for(std::size_t k : {std::size_t(0), full.size() / 2, full.size() - 1}) {
-    const SD::Symmetry_group group = run(k, after);
-    EXPECT_EQ(group.name, "C1") << "refused at call " << k << " of " << full.size();
-    EXPECT_TRUE(group.elements.empty()) << "refused at call " << k;
+    const sd_test::Symmetry_group group = run(k, after);
+    EXPECT_EQ(group.name(), "C1") << "refused at call " << k << " of " << full.size();
+    EXPECT_TRUE(group.elements().empty()) << "refused at call " << k;
     EXPECT_EQ(symmetries.size(), detected.size()) << "refused at call " << k;
     EXPECT_EQ(after, 0u) << "asked again after refusing at call " << k;
   }
@@ -1255,12 +1528,12 @@ TEST(DetectSymmetries, SurfacesOfRevolutionHaveContinuousGroups)
       std::vector<sd_test::Symmetry> found;
       SD::Detection_statistics stats;
       SD::detect_symmetries<Par>(moved, std::back_inserter(found), SDP::statistics(&stats));
-      const SD::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
-      EXPECT_EQ(group.name, c.second) << "trial " << trial;
-      EXPECT_TRUE(group.continuous) << "trial " << trial;
+      const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(moved, found, stats);
+      EXPECT_EQ(group.name(), c.second) << "trial " << trial;
+      EXPECT_TRUE(group.is_continuous()) << "trial " << trial;
       const Eigen::Vector3d axis = (F.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ()).normalized();
-      for(const SD::Symmetry_group::Element& e : group.elements) {
-        const sd_test::Symmetry& s = found[e.symmetry];
+      for(const sd_test::Symmetry_group::Element& e : group.elements()) {
+        const sd_test::Symmetry& s = found[e.symmetry()];
         if(s.plane()) { // vertical, or (the torus) horizontal
           EXPECT_TRUE(std::abs(sd_test::plane_normal(s).dot(axis)) < 0.01 || std::abs(sd_test::plane_normal(s).dot(axis)) > 0.9999)
               << c.second << ", trial " << trial;

@@ -138,9 +138,16 @@ int main()
     order5 |= o.kind() == SD::Orbit_kind::rotational && o.order() == 5 && !o.is_continuous() &&
               o.generators().size() == 1 && !o.members().empty();
   check(order5, "Surface_mesh<Epick>: a rotational orbit of order 5 (" + std::to_string(orbits.size()) + " orbits)");
-  const SD::Symmetry_group group = SD::find_symmetry_group(ring, symmetries, stats);
-  check(group.name == "C5v" || group.name == "D5h" || group.name == "D5" || group.name == "C5",
-        "Surface_mesh<Epick>: point group " + group.name);
+  const SD::Symmetry_group<K> group = SD::find_symmetry_group(ring, symmetries, stats);
+  check(group.name() == "C5v" || group.name() == "D5h" || group.name() == "D5" || group.name() == "C5",
+        "Surface_mesh<Epick>: point group " + group.name());
+  const K::Point_3 center = group.center();
+  for(const SD::Symmetry_group<K>::Element& e : group.elements()) {
+    const K::Aff_transformation_3 A = e.transformation();
+    check(CGAL::squared_distance(A(center), center) < 1e-6 * stats.bbox_diagonal * stats.bbox_diagonal,
+          "Surface_mesh<Epick>: a group element fixes the group's center");
+    check(e.symmetry() < symmetries.size(), "Surface_mesh<Epick>: a group element indexes the symmetries");
+  }
 
   // a custom vertex_point_map: the ring moved by 5 along x, as a property of the mesh
   Mesh with_moved = ring;

@@ -28,6 +28,9 @@ struct Detection_statistics
   double noise_level = 0;          ///< the input's noise level (`Sample_set::Noise::level`, input units)
   std::size_t number_of_neighbors = 0; ///< points in each jet fit (`Sample_set::Noise::number_of_neighbors`)
   double tolerance = 0;            ///< distance to the surface within which a point counts as mapped (input units)
+  /// whether the noise accounts for much of the tolerance (`parameters::noise_tolerance_factor`): the
+  /// extraction and the group stage then measure on the denoised surface, and true symmetries share an error floor
+  bool noise_sets_tolerance = false;
   double bbox_diagonal = 0;        ///< diagonal of the input's bounding box
   double timings_ms[4] = {0, 0, 0, 0}; ///< sampling, pairing, clustering, extraction
   /// the reference reflection of the mirrored copy (`Transformation_cloud::mirror`): the

@@ -616,6 +616,22 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
   return clusters;
 }
 
+// The mean-shift kernel size: `ratio` times the mean (root) distance between
+// 4000 random pairs of votes (0 if there are none).
+template <class Metric>
+double kernel_size(const Transformation_cloud& cloud, const Metric& metric, double ratio, unsigned int seed)
+{
+  const std::vector<Transformation>& votes = cloud.transformations;
+  if(votes.empty())
+    return 0.;
+  Random_generator rng(seed);
+  double sum = 0;
+  const std::size_t n_pairs = 4000;
+  for(std::size_t k = 0; k < n_pairs; ++k)
+    sum += std::sqrt(metric.inverse_aware_distance(votes[rng.index(votes.size())].log, votes[rng.index(votes.size())].log));
+  return ratio * sum / n_pairs;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -717,21 +733,14 @@ std::vector<Cluster> cluster_transformations(const Transformation_cloud& cloud,
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(ratio > 0 && ratio <= 1 && n_seeds > 0,
       "cluster_transformations: kernel_size_ratio must be in (0, 1], number_of_seeds > 0");
 
-  const std::vector<Transformation>& votes = cloud.transformations;
-  if(votes.empty())
+  if(cloud.transformations.empty())
     return std::vector<Cluster>();
-  // sigma from the mean (root) distance between random pairs of votes
-  internal::Random_generator rng(seed);
-  double sum = 0;
-  const std::size_t n_pairs = 4000;
-  for(std::size_t k = 0; k < n_pairs; ++k)
-    sum += std::sqrt(metric.inverse_aware_distance(votes[rng.index(votes.size())].log, votes[rng.index(votes.size())].log));
-  const double sigma = ratio * sum / n_pairs;
+  const double sigma = internal::kernel_size(cloud, metric, ratio, seed);
   if(kernel_size)
     *kernel_size = sigma;
   if(!(sigma > 0))
     return std::vector<Cluster>(); // all votes coincide: no structure to find
-  std::vector<std::size_t> all(votes.size());
+  std::vector<std::size_t> all(cloud.transformations.size());
   std::iota(all.begin(), all.end(), std::size_t(0));
   internal::Progress progress = internal::Progress::of(np);
   std::vector<Cluster> clusters = internal::mean_shift_modes<ConcurrencyTag>(cloud, all, metric, sigma, n_seeds, progress);

@@ -632,18 +632,18 @@ double global_area_ratio(const Detection_statistics& statistics, const NamedPara
 // (once `progress` says the work is cancelled: `C1` with no element, and
 // `symmetries` as given)
 template <class ConcurrencyTag, class Surface>
-Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry_record>& symmetries,
+Group_record find_symmetry_group(const Surface& surface, std::vector<Symmetry_record>& symmetries,
                                    const Detection_statistics& statistics, double global_area, unsigned int seed,
                                    Progress& progress)
 {
   if(progress.cancelled()) // (`surface` may be incomplete)
-    return Symmetry_group();
+    return Group_record();
   Group_context<Surface> context(surface, statistics.tolerance, global_area, statistics.scale, seed);
   context.progress = &progress;
   const std::size_t given = symmetries.size();
-  Symmetry_group group;
+  Group_record group;
   const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
-  if(noise_sets_tolerance(statistics.noise_level, statistics.scale))
+  if(statistics.noise_sets_tolerance)
     context.error_limit = 1.4 * noise_floor(context, symmetries, candidates);
   // A symmetry of the whole surface fixes its area centroid: the group is
   // generated about it first (the point the candidates fix is not precise
@@ -674,7 +674,7 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry_
   // the group is continuous (its finite part found is arbitrary)
   std::vector<std::size_t> symmetry_of(elements.size(), symmetries.size());
   for(std::size_t e = 1; e < elements.size(); ++e) {
-    Symmetry_group::Element element;
+    Group_record::Element element;
     element.matrix = about_point(elements[e], group.center);
     element.symmetry = matching_symmetry(context, symmetries, element.matrix, statistics.scale, element.inverse);
     if(element.symmetry == symmetries.size()) {
@@ -692,7 +692,7 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry_
   }
   if(!progress.report(1.)) {
     symmetries.erase(symmetries.begin() + static_cast<std::ptrdiff_t>(given), symmetries.end());
-    return Symmetry_group();
+    return Group_record();
   }
   return group;
 }
@@ -700,19 +700,20 @@ Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry_
 // The group stage on the records of `symmetries`, whose new elements are
 // appended to it, the i-th element of the input being `element(i)`.
 template <class ConcurrencyTag, class Surface, class GeomTraits, class FaceDescriptor, class ElementOf>
-Symmetry_group find_symmetry_group(const Surface& surface, std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
-                                   const ElementOf& element, const Detection_statistics& statistics,
-                                   double global_area, unsigned int seed, Progress& progress)
+Symmetry_group<GeomTraits> find_symmetry_group(const Surface& surface,
+                                               std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
+                                               const ElementOf& element, const Detection_statistics& statistics,
+                                               double global_area, unsigned int seed, Progress& progress)
 {
   std::vector<Symmetry_record> records = records_of(symmetries);
   const std::size_t given = records.size();
-  const Symmetry_group group = find_symmetry_group<ConcurrencyTag>(surface, records, statistics, global_area, seed, progress);
+  Group_record group = find_symmetry_group<ConcurrencyTag>(surface, records, statistics, global_area, seed, progress);
   const std::shared_ptr<const Detection_statistics> detection =
       symmetries.empty() ? std::make_shared<const Detection_statistics>(statistics)
                          : Symmetry_access::detection(symmetries.front());
   for(std::size_t k = given; k < records.size(); ++k)
     symmetries.push_back(Symmetry_access::make<GeomTraits, FaceDescriptor>(std::move(records[k]), element, detection));
-  return group;
+  return Symmetry_group<GeomTraits>(std::move(group));
 }
 
 } // namespace internal
@@ -821,7 +822,7 @@ surface if any does), since the finite part may have no room for them.
 \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\returns the group; its elements index `symmetries`; `C1` with no element
+\returns the group (of `GeomTraits`, the kernel of the symmetries); its elements index `symmetries`; `C1` with no element
 after a cancelled detection (empty `symmetries`, no tolerance) or once
 `callback` has cancelled.
 \pre if there are symmetries, `statistics` are those of their detection (a
@@ -835,19 +836,17 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PolygonMesh, class 
           , std::enable_if_t<!internal::is_point_range<PolygonMesh>::value, int> = 0
 #endif
           >
-Symmetry_group find_symmetry_group(const PolygonMesh& mesh, std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
-                                   const Detection_statistics& statistics,
-                                   const NamedParameters& np = CGAL::parameters::default_values())
+Symmetry_group<GeomTraits> find_symmetry_group(const PolygonMesh& mesh,
+                                               std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
+                                               const Detection_statistics& statistics,
+                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
   if(symmetries.empty() && !(statistics.tolerance > 0))
-    return Symmetry_group(); // a cancelled detection
+    return Symmetry_group<GeomTraits>(); // a cancelled detection
   const double global_area = internal::global_area_ratio(statistics, np);
-  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                      get_const_property_map(CGAL::vertex_point, mesh));
   internal::Progress progress = internal::Progress::of(np);
-  const internal::Surface_index surface(mesh, vpm, internal::normal_smoothing_radius(statistics.noise_level),
-                                        internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
-                                        ConcurrencyTag(), &progress);
+  const internal::Surface_index surface = internal::mesh_surface<ConcurrencyTag>(
+      mesh, np, statistics.noise_level, statistics.noise_sets_tolerance, progress);
   const std::vector<FaceDescriptor> elements(faces(mesh).begin(), faces(mesh).end());
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, [&](std::size_t i) { return elements[i]; },
                                                        statistics, global_area, internal::random_seed(np), progress);
@@ -872,20 +871,17 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class G
           , std::enable_if_t<internal::is_point_range<PointRange>::value, int> = 0
 #endif
           >
-Symmetry_group find_symmetry_group(const PointRange& points, std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
-                                   const Detection_statistics& statistics,
-                                   const NamedParameters& np = CGAL::parameters::default_values())
+Symmetry_group<GeomTraits> find_symmetry_group(const PointRange& points,
+                                               std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
+                                               const Detection_statistics& statistics,
+                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
   if(symmetries.empty() && !(statistics.tolerance > 0))
-    return Symmetry_group(); // a cancelled detection
+    return Symmetry_group<GeomTraits>(); // a cancelled detection
   const double global_area = internal::global_area_ratio(statistics, np);
-  std::vector<Eigen::Vector3d> positions, normals;
-  internal::point_set_coordinates(points, np, positions, normals);
   internal::Progress progress = internal::Progress::of(np);
-  const internal::Point_set_index surface(std::move(positions), std::move(normals), ConcurrencyTag(),
-                                          internal::normal_smoothing_radius(statistics.noise_level),
-                                          internal::noise_sets_tolerance(statistics.noise_level, statistics.scale),
-                                          &progress);
+  const internal::Point_set_index surface = internal::point_set_surface<ConcurrencyTag>(
+      points, np, statistics.noise_level, statistics.noise_sets_tolerance, progress);
   const internal::Point_descriptor<PointRange> element(points);
   return internal::find_symmetry_group<ConcurrencyTag>(surface, symmetries, element, statistics, global_area,
                                                        internal::random_seed(np), progress);

@@ -25,6 +25,8 @@ enum alignment_tolerance_t { alignment_tolerance };
 enum kernel_size_ratio_t { kernel_size_ratio };
 enum number_of_seeds_t { number_of_seeds };
 enum minimum_area_ratio_t { minimum_area_ratio };
+enum distance_tolerance_ratio_t { distance_tolerance_ratio };
+enum noise_tolerance_factor_t { noise_tolerance_factor };
 enum maximum_number_of_symmetries_t { maximum_number_of_symmetries };
 enum global_area_ratio_t { global_area_ratio };
 enum statistics_t { statistics };
@@ -65,6 +67,8 @@ constexpr double clustering_epsilon = 0.02;
 /// weight \f$ \gamma \f$ of the log-scale in the metric `detect_symmetries()` clusters with
 constexpr double clustering_gamma = 1.0;
 constexpr double minimum_area_ratio = 0.02;       ///< `minimum_area_ratio`
+constexpr double distance_tolerance_ratio = 0.01; ///< `distance_tolerance_ratio`
+constexpr double noise_tolerance_factor = 3;      ///< `noise_tolerance_factor`
 constexpr std::size_t maximum_number_of_symmetries = 1000; ///< `maximum_number_of_symmetries`
 constexpr double global_area_ratio = 0.85;        ///< `global_area_ratio`
 } // namespace defaults
@@ -107,6 +111,15 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)
 
 /// smallest symmetric region reported, as a fraction of the total area. Default 0.02.
 CGAL_SYMMETRY_DETECTION_PARAMETER(minimum_area_ratio)
+/// distance from the surface within which a mapped point counts as mapped, on a clean input, as a
+/// fraction of the input's scale (`detect_symmetries()`; the group stage takes the tolerance measured
+/// then, `Detection_statistics::tolerance`). Default 0.01.
+CGAL_SYMMETRY_DETECTION_PARAMETER(distance_tolerance_ratio)
+/// noise levels (`Sample_set::Noise::level`) added in quadrature to the distance tolerance: the tolerance
+/// is \f$ \sqrt{(r s)^2 + (f \nu)^2} \f$ for the ratio \f$ r \f$, the scale \f$ s \f$, this factor
+/// \f$ f \f$ and the noise level \f$ \nu \f$; the noise sets the tolerance when \f$ f \nu > r s / 2 \f$
+/// (see \ref SD_noise). Default 3.
+CGAL_SYMMETRY_DETECTION_PARAMETER(noise_tolerance_factor)
 /// most symmetries reported, voted and composed (`detect_symmetries()`). Default 1000.
 CGAL_SYMMETRY_DETECTION_PARAMETER(maximum_number_of_symmetries)
 /// smallest region of an element of the point group (`find_symmetry_group()`), over the total area. Default 0.85.

@@ -5,7 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_COMPOSE_SYMMETRIES_H
 
 #include <CGAL/Symmetry_detection/internal/symmetry_record.h>
-#include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/internal/extract_symmetry.h>
 #include <CGAL/Symmetry_detection/internal/extraction_context.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 

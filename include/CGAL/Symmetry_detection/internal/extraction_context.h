@@ -6,7 +6,7 @@
 
 #include <CGAL/Symmetry_detection/Sim3_log_map.h>
 #include <CGAL/Symmetry_detection/internal/symmetry_record.h>
-#include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/internal/extract_symmetry.h>
 
 #include <Eigen/Dense>
 

@@ -4,7 +4,7 @@
 #ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_SURFACE_COMPONENTS_H
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_SURFACE_COMPONENTS_H
 
-#include <CGAL/Symmetry_detection/extract_symmetry.h>
+#include <CGAL/Symmetry_detection/internal/extract_symmetry.h>
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 CGAL Symmetry_detection contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
-#define CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
+#ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACT_SYMMETRY_H
+#define CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACT_SYMMETRY_H
 
 #include <CGAL/Symmetry_detection/internal/symmetry_record.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
@@ -917,4 +917,4 @@ std::vector<double> distances(const Surface& surface, const Eigen::Matrix4d& T, 
 } // namespace Symmetry_detection
 } // namespace CGAL
 
-#endif // CGAL_SYMMETRY_DETECTION_EXTRACT_SYMMETRY_H
+#endif // CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACT_SYMMETRY_H
