@@ -256,6 +256,39 @@ TEST(DetectOrbits, HelixOfCopies)
   EXPECT_EQ(o.order(), 6u) << "order counts the instances";
 }
 
+TEST(DetectOrbits, SpiralOfScaledCopiesIsAScalingOrbit)
+{
+  // five copies, each the previous one turned by 50 degrees about an axis
+  // and scaled by 1.25 about a point of it: a scaling orbit of 5 instances
+  // whose generator is that similarity (or its inverse), as placed and under
+  // a random similarity
+  sd_test::Random rnd(76);
+  const Eigen::Vector3d axis = rnd.unit_vector(), c = rnd.in_ball(5.);
+  const double angle = 50 * degree, w = 1.25;
+  Eigen::Matrix4d G = sd_test::screw(axis, c, angle, 0.);
+  G.topLeftCorner<3, 3>() *= w;
+  G.topRightCorner<3, 1>() = c - w * Eigen::AngleAxisd(angle, axis).toRotationMatrix() * c;
+  const Mesh spiral = sd_test::copies(small_blob(), sd_test::powers(G, 5, base_placement(rnd, c, axis)));
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 1000.);
+    const Result r = detect(sd_test::transformed(spiral, F));
+    const sd_test::Orbit* scaling = nullptr;
+    for(const sd_test::Orbit& o : r.orbits)
+      if(!scaling && o.kind() == SD::Orbit_kind::scaling)
+        scaling = &o;
+    ASSERT_NE(scaling, nullptr) << r.orbits.size() << " orbits, trial " << trial;
+    EXPECT_FALSE(scaling->is_continuous());
+    EXPECT_EQ(scaling->dimension(), 1u);
+    EXPECT_EQ(scaling->order(), 5u) << "order counts the instances, trial " << trial;
+    const Eigen::Matrix4d g = scaling->generator_matrices().front();
+    const double found = std::cbrt(g.topLeftCorner<3, 3>().determinant());
+    EXPECT_NEAR(std::max(found, 1. / found), w, 0.02 * w) << "trial " << trial;
+    EXPECT_NEAR(scaling->angle(), angle, degree) << "trial " << trial;
+    const Eigen::Matrix4d truth = F * G * F.inverse();
+    EXPECT_LT(std::min((g - truth).norm(), (g.inverse() - truth).norm()), 0.02 * truth.norm()) << "trial " << trial;
+  }
+}
+
 TEST(DetectOrbits, RingAndRowSideBySideDoNotMix)
 {
   sd_test::Random rnd(76);

@@ -71,8 +71,9 @@ public:
   /// discrete orbits, the extent of the pattern (a row or a helix of 6 copies:
   /// 6, a 4 x 3 grid: 12), from the members' regions (\f$ G^m \f$ maps all but
   /// \f$ m \f$ of \f$ n \f$ instances, so its area is \f$ (n - m) / n \f$ of the
-  /// pattern's), even when the longest steps got no votes; at least one more than
-  /// the largest multiple found. 0 for a continuous orbit
+  /// pattern's; for a scaling orbit, whose instances' areas grow by \f$ w^2 \f$ per step, the
+  /// same count with areas in geometric progression), even when the longest steps got no votes;
+  /// at least one more than the largest multiple found. 0 for a continuous orbit
   std::size_t order() const { return m_record.order; }
   /// whether the members fill the orbit densely, with no lattice (a surface of revolution)
   bool is_continuous() const { return m_record.continuous; }

@@ -239,9 +239,13 @@ private:
     if(discrete) {
       extend(g, largest + 2, metric, threshold, orbit);
       std::vector<std::pair<int, double> > areas;
-      for(std::size_t k = 0; k < orbit.members.size(); ++k)
-        areas.emplace_back(std::abs(orbit.coefficients[k][0]), m_symmetries[m_candidates[orbit.members[k]]].area_rel);
-      order = instances(areas, kind == Symmetry_kind::similarity);
+      std::vector<double> scales;
+      for(std::size_t k = 0; k < orbit.members.size(); ++k) {
+        const Symmetry_record& s = m_symmetries[m_candidates[orbit.members[k]]];
+        areas.emplace_back(std::abs(orbit.coefficients[k][0]), s.area_rel);
+        scales.push_back(s.scale);
+      }
+      order = kind == Symmetry_kind::similarity ? scaling_instances(areas, scales) : instances(areas);
     }
     orbit.order = order;
     set_generators(std::vector<Vector7>(1, g), orbit);
@@ -353,9 +357,8 @@ private:
   // of the n instances onto the others, so the areas lie on a = A (n - m) / n,
   // and the least-squares line a = alpha - beta m gives n = alpha / beta
   // (a row of 6 whose 5-step got no votes still has 6). At least one more
-  // than the largest multiple; that alone for one multiple, or for a
-  // scaling orbit (whose instances differ in area).
-  static std::size_t instances(const std::vector<std::pair<int, double> >& areas, bool scaling)
+  // than the largest multiple; that alone for one multiple.
+  static std::size_t instances(const std::vector<std::pair<int, double> >& areas)
   {
     int largest = 0;
     std::set<int> distinct;
@@ -369,13 +372,55 @@ private:
       sma += x.first * x.second;
     }
     const std::size_t at_least = static_cast<std::size_t>(largest + 1);
-    if(scaling || distinct.size() < 2)
+    if(distinct.size() < 2)
       return at_least;
     const double n = static_cast<double>(areas.size());
     const double beta = -(n * sma - sm * sa) / (n * smm - sm * sm), alpha = (sa + beta * sm) / n;
     if(!(beta > 0) || !(alpha > 0) || !(alpha / beta < 1e4))
       return at_least;
     return (std::max)(at_least, static_cast<std::size_t>(std::lround(alpha / beta)));
+  }
+
+  // The instances of a scaling orbit (a spiral), from the (multiple m, area
+  // over the total) and the scale w of its members. The instances' areas grow
+  // by q per step (w^2 per multiple, from the members' scales), so G^m maps
+  // the n - m smallest instances onto the others when it enlarges, a fraction
+  // r = (q^(n-m) - 1) / (q^n - 1) of the area, and the n - m largest, q^m r,
+  // when it shrinks: each member gives n = log((1 - r) / (q^-m - r)) / log q.
+  // Their median, and at least one more than the largest multiple (a spiral
+  // of 5 whose 4-step got no votes still has 5).
+  static std::size_t scaling_instances(const std::vector<std::pair<int, double> >& areas,
+                                       const std::vector<double>& scales)
+  {
+    int largest = 0;
+    std::vector<double> log_steps; // log q, per member
+    for(std::size_t k = 0; k < areas.size(); ++k) {
+      largest = (std::max)(largest, areas[k].first);
+      if(areas[k].first > 0 && scales[k] > 0)
+        log_steps.push_back(2. * std::abs(std::log(scales[k])) / areas[k].first);
+    }
+    const std::size_t at_least = static_cast<std::size_t>(largest + 1);
+    if(log_steps.empty())
+      return at_least;
+    std::nth_element(log_steps.begin(), log_steps.begin() + log_steps.size() / 2, log_steps.end());
+    const double log_q = log_steps[log_steps.size() / 2];
+    if(!(log_q > 1e-3))
+      return at_least;
+    std::vector<double> counts;
+    for(std::size_t k = 0; k < areas.size(); ++k) {
+      const int m = areas[k].first;
+      const double r = scales[k] >= 1 ? areas[k].second : areas[k].second * std::exp(-m * log_q);
+      const double below = std::exp(-m * log_q) - r; // q^-m - r
+      if(m > 0 && r > 0 && r < 1 && below > 0)
+        counts.push_back(std::log((1. - r) / below) / log_q);
+    }
+    if(counts.empty())
+      return at_least;
+    std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
+    const double n = counts[counts.size() / 2];
+    if(!(n < 1e4))
+      return at_least;
+    return (std::max)(at_least, static_cast<std::size_t>(std::lround(n)));
   }
 
   // a 2- or 3-dimensional lattice of translations
@@ -470,7 +515,7 @@ private:
       int largest = 0;
       for(const Eigen::VectorXi& n : coords)
         largest = (std::max)(largest, std::abs(n[j]));
-      order *= (std::max)(static_cast<std::size_t>(largest + 1), instances(areas, false));
+      order *= (std::max)(static_cast<std::size_t>(largest + 1), instances(areas));
     }
     for(const Eigen::VectorXi& n : coords)
       orbit.coefficients.emplace_back(n.data(), n.data() + k);
