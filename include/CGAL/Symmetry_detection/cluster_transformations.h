@@ -27,6 +27,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <iterator>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -472,9 +473,184 @@ void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift
     }
 }
 
+// The mean-shift step over the votes of `index` (their logs in `logs`) for
+// the kernel size sigma: the kernel-weighted mean of the votes near x, each
+// vote y or -y, whichever is nearer to x, and the density there.
+template <class Metric>
+class Kernel_shift
+{
+  typedef Eigen::Matrix<double, 7, 1> Log;
+
+public:
+  Kernel_shift(const std::vector<Log>& logs, const Vote_index& index, const Metric& metric, double sigma)
+      : m_logs(logs), m_index(index), m_metric(metric), m_sigma(sigma), m_sigma2(sigma * sigma),
+        m_reach2(9. * sigma * sigma)
+  {}
+
+  // the next position from x; its density (weighted by the index's stride)
+  // and the level of the index's answer
+  Log operator()(const Log& x, double& density, std::size_t& level) const
+  {
+    Log mean = Log::Zero();
+    density = 0;
+    double weight;
+    for(std::size_t id : m_index.near(x, 3. * m_sigma, weight, level)) {
+      double d;
+      const Log y = oriented(x, m_logs[id], d);
+      if(d > m_reach2)
+        continue;
+      const double w = std::exp(-0.5 * d / m_sigma2);
+      mean += w * y;
+      density += w;
+    }
+    const Log next = density > 0 ? Log(mean / density) : x;
+    density *= weight;
+    return next;
+  }
+
+  // the density at x
+  double density(const Log& x) const
+  {
+    double density;
+    std::size_t level = 0;
+    (*this)(x, density, level);
+    return density;
+  }
+
+private:
+  // The vote y or -y, whichever is nearer to x, and its distance. An
+  // orientation that the metric's lower bound (the index's key distance)
+  // puts beyond the kernel's reach, with a margin for rounding, is not
+  // measured: its distance would not count. The index returns a vote when
+  // either orientation is within reach, so this spares about half the
+  // distances (three quarters of the climbs' time on CGAL's joint.off).
+  Log oriented(const Log& x, const Log& y, double& d) const
+  {
+    const double beyond = m_reach2 * (1. + 1e-9);
+    const double far = std::numeric_limits<double>::infinity();
+    const double dp = m_metric.lower_bound(Log(x - y)) > beyond ? far : m_metric.distance(x, y);
+    const double dm = m_metric.lower_bound(Log(x + y)) > beyond ? far : m_metric.distance(x, Log(-y));
+    d = (std::min)(dp, dm);
+    return dp <= dm ? y : Log(-y);
+  }
+
+  const std::vector<Log>& m_logs;
+  const Vote_index& m_index;
+  const Metric& m_metric;
+  const double m_sigma, m_sigma2, m_reach2;
+};
+
+// The seeds of the climbs among the votes `climb_ids`: the densest cells of a
+// grid of size 2 sigma over invariant features (random seeds would miss a
+// small cluster among 10^5 noisy votes), and the votes of highest kernel
+// density, since the grid's features cannot tell votes that differ only in
+// the direction of their axis, so a small cluster (the similarity between
+// two copies of different sizes, whose votes the noisy scale spreads) may
+// share its cells with many scattered votes and get no seed. Sorted, distinct.
+template <class ConcurrencyTag, class Metric>
+std::vector<std::size_t> climb_seeds(const std::vector<Eigen::Matrix<double, 7, 1> >& logs,
+                                     const std::vector<std::size_t>& climb_ids, const Metric& metric,
+                                     const Kernel_shift<Metric>& shift, double sigma, std::size_t n_seeds,
+                                     Progress& progress)
+{
+  typedef Eigen::Matrix<double, 7, 1> Log;
+  std::vector<std::size_t> seeds = densest_cells(logs, climb_ids, metric, 2. * sigma, n_seeds);
+  const std::vector<std::size_t> dense = densest_votes<ConcurrencyTag>(
+      logs, climb_ids, metric, sigma * sigma, 5 * n_seeds, (std::max<std::size_t>)(1, n_seeds / 8),
+      [&](const Log& x) { return shift.density(x); }, progress);
+  seeds.insert(seeds.end(), dense.begin(), dense.end());
+  std::sort(seeds.begin(), seeds.end());
+  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  return seeds;
+}
+
+// The clusters of the climbed `modes`: those closer than sigma merge,
+// densest first (deterministic order; the kept modes near a mode are among
+// those the index holds near it), and direct modes within 3 sigma of the
+// identity are dropped: nearby samples on one part vote for it. A mirrored
+// mode there is the reference reflection itself, which nearby samples do
+// not vote for: the mirror plane of a bilateral model is often the plane
+// normal to its least principal axis.
+template <class Metric>
+std::vector<Cluster> merged_modes(const std::vector<Eigen::Matrix<double, 7, 1> >& modes,
+                                  const std::vector<double>& densities, bool mirrored, const Metric& metric,
+                                  double sigma)
+{
+  const double sigma2 = sigma * sigma;
+  std::vector<std::size_t> by_density(modes.size());
+  std::iota(by_density.begin(), by_density.end(), std::size_t(0));
+  std::stable_sort(by_density.begin(), by_density.end(),
+                   [&](std::size_t a, std::size_t b) { return densities[a] > densities[b]; });
+  const Vote_index mode_index(modes, by_density, metric.alpha(), metric.gamma());
+  std::vector<char> kept(modes.size(), 0);
+  std::vector<Cluster> found;
+  for(std::size_t s : by_density) {
+    bool merged = false;
+    for(std::size_t t : mode_index.near(modes[s], sigma))
+      if(kept[t] && metric.inverse_aware_distance(modes[t], modes[s]) < sigma2) {
+        merged = true;
+        break;
+      }
+    const bool trivial = !mirrored && metric.norm(modes[s]) < 9. * sigma2;
+    if(!merged && !trivial && densities[s] > 0) {
+      kept[s] = 1;
+      Cluster c;
+      c.center = modes[s];
+      c.mirrored = mirrored;
+      c.density = densities[s];
+      found.push_back(c);
+    }
+  }
+  return found;
+}
+
+// The modes of the votes `ids` (all of one orientation, direct or
+// mirrored), their members in vote order; none once cancelled.
+template <class ConcurrencyTag, class Metric>
+std::vector<Cluster> mean_shift_pass(const std::vector<Eigen::Matrix<double, 7, 1> >& logs,
+                                     const std::vector<std::size_t>& ids, bool mirrored, const Metric& metric,
+                                     double sigma, std::size_t n_seeds, Progress& progress)
+{
+  typedef Eigen::Matrix<double, 7, 1> Log;
+  // the modes are climbed on an evenly strided subset of at most 100,000
+  // votes (the density's shape does not need more; cost is linear in it);
+  // every vote then joins its mode
+  std::vector<std::size_t> climb_ids;
+  const std::size_t stride = (ids.size() + 99999) / 100000;
+  for(std::size_t k = 0; k < ids.size(); k += stride)
+    climb_ids.push_back(ids[k]);
+  const Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma(), ball_cap);
+  const Kernel_shift<Metric> shift(logs, index, metric, sigma);
+  const std::vector<std::size_t> seeds =
+      climb_seeds<ConcurrencyTag>(logs, climb_ids, metric, shift, sigma, n_seeds, progress);
+  std::vector<Log> modes(seeds.size());
+  for(std::size_t s = 0; s < seeds.size(); ++s)
+    modes[s] = logs[seeds[s]];
+  std::vector<double> densities(seeds.size(), 0.);
+  climb<ConcurrencyTag>(modes, densities, shift, metric, sigma * sigma, progress);
+  if(progress.cancelled())
+    return std::vector<Cluster>();
+  std::vector<Cluster> found = merged_modes(modes, densities, mirrored, metric, sigma);
+  // each vote joins its nearest mode within 3 sigma
+  std::vector<Log> centers(found.size());
+  for(std::size_t c = 0; c < found.size(); ++c)
+    centers[c] = found[c].center;
+  const std::vector<std::size_t> nearest = nearest_centers<ConcurrencyTag>(logs, ids, centers, metric, sigma, progress);
+  if(progress.cancelled())
+    return std::vector<Cluster>();
+  for(std::size_t k = 0; k < ids.size(); ++k) // in vote order
+    if(nearest[k] < found.size())
+      found[nearest[k]].members.push_back(ids[k]);
+  std::vector<Cluster> clusters;
+  for(Cluster& c : found)
+    if(!c.members.empty())
+      clusters.push_back(std::move(c));
+  return clusters;
+}
+
 // The modes of the votes `subset` (indices into the cloud's votes) for the
 // kernel size sigma, as documented for `cluster_transformations()`; members
-// index the cloud's votes.
+// index the cloud's votes. Direct and mirrored votes are clustered apart.
 // None once `progress` says the work is cancelled.
 template <class ConcurrencyTag, class Metric>
 std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const std::vector<std::size_t>& subset,
@@ -482,134 +658,21 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
 {
   typedef Eigen::Matrix<double, 7, 1> Log;
   const std::vector<Transformation>& votes = cloud.transformations;
-  std::vector<Cluster> clusters;
   std::vector<Log> logs(votes.size());
   for(std::size_t k : subset)
     logs[k] = votes[k].log;
-  const double sigma2 = sigma * sigma, reach2 = 9. * sigma2;
-
-  for(int pass = 0; pass < 2; ++pass) {
-    const bool mirrored = pass == 1;
+  std::vector<Cluster> clusters;
+  for(const bool mirrored : {false, true}) {
     std::vector<std::size_t> ids;
     for(std::size_t k : subset)
       if(votes[k].mirrored == mirrored)
         ids.push_back(k);
     if(ids.empty())
       continue;
-    // the modes are climbed on an evenly strided subset of at most 100,000
-    // votes (the density's shape does not need more; cost is linear in it);
-    // every vote then joins its mode
-    std::vector<std::size_t> climb_ids;
-    const std::size_t stride = (ids.size() + 99999) / 100000;
-    for(std::size_t k = 0; k < ids.size(); k += stride)
-      climb_ids.push_back(ids[k]);
-    const internal::Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma(), ball_cap);
-
-    // the vote y or -y, whichever is nearer to x, and its distance. An
-    // orientation that the metric's lower bound (the index's key distance)
-    // puts beyond the kernel's reach, with a margin for rounding, is not
-    // measured: its distance would not count. The index returns a vote when
-    // either orientation is within reach, so this spares about half the
-    // distances (three quarters of the climbs' time on CGAL's joint.off).
-    const double beyond = reach2 * (1. + 1e-9);
-    auto oriented = [&](const Log& x, const Log& y, double& d) {
-      const double far = std::numeric_limits<double>::infinity();
-      const double dp = metric.lower_bound(Log(x - y)) > beyond ? far : metric.distance(x, y);
-      const double dm = metric.lower_bound(Log(x + y)) > beyond ? far : metric.distance(x, Log(-y));
-      d = (std::min)(dp, dm);
-      return dp <= dm ? y : Log(-y);
-    };
-    auto shift = [&](const Log& x, double& density, std::size_t& level) {
-      Log mean = Log::Zero();
-      density = 0;
-      double weight;
-      for(std::size_t id : index.near(x, 3. * sigma, weight, level)) {
-        double d;
-        const Log y = oriented(x, logs[id], d);
-        if(d > reach2)
-          continue;
-        const double w = std::exp(-0.5 * d / sigma2);
-        mean += w * y;
-        density += w;
-      }
-      const Log next = density > 0 ? Log(mean / density) : x;
-      density *= weight;
-      return next;
-    };
-
-    // seeds from the densest cells of a grid of size 2 sigma over invariant
-    // features: random seeds would miss a small cluster among 10^5 noisy votes
-    std::vector<std::size_t> seeds = internal::densest_cells(logs, climb_ids, metric, 2. * sigma, n_seeds);
-    // The grid's features cannot tell votes that differ only in the
-    // direction of their axis, so a small cluster (the similarity between
-    // two copies of different sizes, whose votes the noisy scale spreads)
-    // may share its cells with many scattered votes and get no seed: seeds
-    // also come from the votes of highest kernel density.
-    const std::vector<std::size_t> dense = internal::densest_votes<ConcurrencyTag>(
-        logs, climb_ids, metric, sigma2, 5 * n_seeds, (std::max<std::size_t>)(1, n_seeds / 8),
-        [&](const Log& x) {
-          double density;
-          std::size_t level = 0;
-          shift(x, density, level);
-          return density;
-        },
-        progress);
-    seeds.insert(seeds.end(), dense.begin(), dense.end());
-    std::sort(seeds.begin(), seeds.end());
-    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-    std::vector<Log> modes(seeds.size());
-    for(std::size_t s = 0; s < seeds.size(); ++s)
-      modes[s] = logs[seeds[s]];
-    std::vector<double> densities(seeds.size(), 0.);
-    internal::climb<ConcurrencyTag>(modes, densities, shift, metric, sigma2, progress);
+    std::vector<Cluster> pass = mean_shift_pass<ConcurrencyTag>(logs, ids, mirrored, metric, sigma, n_seeds, progress);
     if(progress.cancelled())
       return std::vector<Cluster>();
-
-    // merge modes closer than sigma, densest first (deterministic order);
-    // the kept modes near a mode are among those the index holds near it
-    std::vector<std::size_t> by_density(seeds.size());
-    std::iota(by_density.begin(), by_density.end(), std::size_t(0));
-    std::stable_sort(by_density.begin(), by_density.end(),
-                     [&](std::size_t a, std::size_t b) { return densities[a] > densities[b]; });
-    const internal::Vote_index mode_index(modes, by_density, metric.alpha(), metric.gamma());
-    std::vector<char> kept(seeds.size(), 0);
-    std::vector<Cluster> found;
-    for(std::size_t s : by_density) {
-      bool merged = false;
-      for(std::size_t t : mode_index.near(modes[s], sigma))
-        if(kept[t] && metric.inverse_aware_distance(modes[t], modes[s]) < sigma2) {
-          merged = true;
-          break;
-        }
-      // the identity is no symmetry: nearby samples on one part vote for it.
-      // A mirrored mode there is the reference reflection itself, which nearby
-      // samples do not vote for: the mirror plane of a bilateral model is often
-      // the plane normal to its least principal axis.
-      const bool trivial = !mirrored && metric.norm(modes[s]) < reach2;
-      if(!merged && !trivial && densities[s] > 0) {
-        kept[s] = 1;
-        Cluster c;
-        c.center = modes[s];
-        c.mirrored = mirrored;
-        c.density = densities[s];
-        found.push_back(c);
-      }
-    }
-
-    // each vote joins its nearest mode within 3 sigma
-    std::vector<Log> centers(found.size());
-    for(std::size_t c = 0; c < found.size(); ++c)
-      centers[c] = found[c].center;
-    const std::vector<std::size_t> nearest =
-        internal::nearest_centers<ConcurrencyTag>(logs, ids, centers, metric, sigma, progress);
-    if(progress.cancelled())
-      return std::vector<Cluster>();
-    for(std::size_t k = 0; k < ids.size(); ++k) // in vote order
-      if(nearest[k] < found.size())
-        found[nearest[k]].members.push_back(ids[k]);
-    for(Cluster& c : found)
-      if(!c.members.empty())
-        clusters.push_back(std::move(c));
+    std::move(pass.begin(), pass.end(), std::back_inserter(clusters));
   }
   std::stable_sort(clusters.begin(), clusters.end(),
                    [](const Cluster& a, const Cluster& b) { return a.members.size() > b.members.size(); });

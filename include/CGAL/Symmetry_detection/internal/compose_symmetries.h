@@ -182,77 +182,114 @@ struct Shared_parts
 // 2 `limit` products are grown in all), or the work is cancelled (`progress`,
 // asked before each product is grown; what was added is then incomplete).
 template <class ConcurrencyTag, class Surface>
-bool add_compositions(const Extraction_context<Surface>& context, std::vector<Symmetry_record>& found, Shared_parts& parts,
-                      std::size_t limit, bool with_scale, Progress* progress = nullptr)
+class Product_search
 {
-  const Surface& surface = context.surface;
-  const std::size_t n_markers = 32;
-  std::vector<std::vector<std::size_t> >& sides = parts.sides;
-  std::vector<std::pair<std::size_t, std::uint32_t> >& holders = parts.holders;
+public:
+  Product_search(const Extraction_context<Surface>& context, std::vector<Symmetry_record>& found, Shared_parts& parts,
+                 std::size_t limit, bool with_scale, Progress* progress)
+      : m_context(context), m_surface(context.surface), m_found(found), m_parts(parts), m_limit(limit),
+        m_with_scale(with_scale), m_progress(progress)
+  {}
+
+  // the rounds; whether a new map of copies was found
+  bool run()
+  {
+    std::size_t fresh = m_parts.sides.size() / 2; // symmetries from `fresh` on are new in this round
+    if(fresh == m_found.size())
+      return false;
+    m_parts.find_components(m_surface);
+    add_sides(fresh, {});
+    bool new_copies = std::find(m_parts.copies.begin() + fresh, m_parts.copies.end(), 1) != m_parts.copies.end();
+    for(int round = 0; round < 16 && m_found.size() < m_limit && !(m_progress && m_progress->cancelled()); ++round) {
+      const std::vector<std::vector<std::size_t> > inside = sides_inside();
+      const std::vector<Composition> distinct = distinct_products(candidates(inside, fresh));
+      std::vector<Symmetry_record> made(distinct.size());
+      std::vector<std::vector<std::size_t> > made_images(distinct.size());
+      std::vector<char> kept(distinct.size(), 0);
+      grow_products(distinct, made, made_images, kept);
+      fresh = m_found.size();
+      std::vector<std::vector<std::size_t> > images = append_products(made, made_images, kept, fresh);
+      if(m_found.size() == fresh)
+        break;
+      add_sides(fresh, std::move(images));
+      new_copies = true;
+    }
+    return new_copies;
+  }
+
+private:
+  static constexpr std::size_t n_markers = 32;
+
   // the sides of the symmetries from `begin` on; `images[k - begin]`, if
   // given, is the image of symmetry k
-  auto add_sides = [&](std::size_t begin, std::vector<std::vector<std::size_t> >&& images) {
-    sides.resize(2 * found.size());
-    std::vector<std::size_t> slots(found.size() - begin);
+  void add_sides(std::size_t begin, std::vector<std::vector<std::size_t> >&& images)
+  {
+    Shared_parts& parts = m_parts;
+    std::vector<std::vector<std::size_t> >& sides = parts.sides;
+    sides.resize(2 * m_found.size());
+    std::vector<std::size_t> slots(m_found.size() - begin);
     std::iota(slots.begin(), slots.end(), begin);
-    parts.points.resize(found.size());
-    parts.inverses.resize(found.size());
-    parts.means.resize(found.size());
-    parts.copies.resize(found.size(), 0);
+    parts.points.resize(m_found.size());
+    parts.inverses.resize(m_found.size());
+    parts.means.resize(m_found.size());
+    parts.copies.resize(m_found.size(), 0);
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
+      const Symmetry_record& s = m_found[k];
       parts.points[k].clear();
-      for(std::size_t i = 0; i < found[k].region_faces.size(); i += (std::max<std::size_t>)(1, found[k].region_faces.size() / 16))
-        parts.points[k].push_back(surface.centroid(found[k].region_faces[i]));
+      for(std::size_t i = 0; i < s.region_faces.size(); i += (std::max<std::size_t>)(1, s.region_faces.size() / 16))
+        parts.points[k].push_back(m_surface.centroid(s.region_faces[i]));
       parts.means[k] = Eigen::Vector3d::Zero();
       for(const Eigen::Vector3d& p : parts.points[k])
         parts.means[k] += p / static_cast<double>(parts.points[k].size());
-      parts.inverses[k] = found[k].matrix.inverse();
-      sides[2 * k] = found[k].region_faces;
+      parts.inverses[k] = s.matrix.inverse();
+      sides[2 * k] = s.region_faces;
       std::sort(sides[2 * k].begin(), sides[2 * k].end());
       // only copies compose: the image of any other region is not needed
       std::vector<std::size_t> touched;
       sides[2 * k + 1].clear();
-      if(parts.whole_components(surface, sides[2 * k], touched)) {
+      if(parts.whole_components(m_surface, sides[2 * k], touched)) {
         sides[2 * k + 1] = k - begin < images.size() ? std::move(images[k - begin])
-                                                     : image_faces(surface, found[k], context.tolerance);
-        parts.copies[k] = parts.maps_onto_others(surface, touched, sides[2 * k + 1]) ? 1 : 0;
+                                                     : image_faces(m_surface, s, m_context.tolerance);
+        parts.copies[k] = parts.maps_onto_others(m_surface, touched, sides[2 * k + 1]) ? 1 : 0;
       }
       return true;
     });
+    std::vector<std::pair<std::size_t, std::uint32_t> >& holders = parts.holders;
     const std::size_t old = holders.size();
     for(std::size_t side = 2 * begin; side < sides.size(); ++side)
       for(std::size_t f : parts.copies[side / 2] ? sides[side] : std::vector<std::size_t>())
         holders.emplace_back(f, static_cast<std::uint32_t>(side));
     std::sort(holders.begin() + old, holders.end());
     std::inplace_merge(holders.begin(), holders.begin() + old, holders.end());
-  };
-  auto markers = [&](std::size_t side) {
+  }
+
+  // about `n_markers` faces of a side, evenly strided
+  std::vector<std::size_t> markers(std::size_t side) const
+  {
     std::vector<std::size_t> m;
-    const std::vector<std::size_t>& faces = sides[side];
+    const std::vector<std::size_t>& faces = m_parts.sides[side];
     for(std::size_t k = 0; k < faces.size(); k += (std::max<std::size_t>)(1, faces.size() / n_markers))
       m.push_back(faces[k]);
     return m;
-  };
+  }
+
   // the product through side x of a and side y of b, mapping the other side of a
-  auto compose = [&](std::size_t x, std::size_t y) {
-    const Eigen::Matrix4d& A = found[x / 2].matrix;
-    const Eigen::Matrix4d& B = found[y / 2].matrix;
+  Composition compose(std::size_t x, std::size_t y) const
+  {
+    const Eigen::Matrix4d& A = m_found[x / 2].matrix;
+    const Eigen::Matrix4d& B = m_found[y / 2].matrix;
     const Eigen::Matrix4d Ta = x % 2 ? A : Eigen::Matrix4d(A.inverse()); // onto side x
     const Eigen::Matrix4d Tb = y % 2 ? Eigen::Matrix4d(B.inverse()) : B; // from side y
     return Composition{Tb * Ta, x / 2, x % 2 ? 0u : 1u};
-  };
+  }
 
-  std::size_t fresh = sides.size() / 2; // symmetries from `fresh` on are new in this round
-  if(fresh == found.size())
-    return false;
-  parts.find_components(surface);
-  add_sides(fresh, {});
-  bool new_copies = std::find(parts.copies.begin() + fresh, parts.copies.end(), 1) != parts.copies.end();
-  for(int round = 0; round < 16 && found.size() < limit && !(progress && progress->cancelled()); ++round) {
-    // inside[x]: the sides y that hold most markers of side x
-    std::vector<std::vector<std::size_t> > inside(sides.size());
-    for(std::size_t x = 0; x < sides.size(); ++x) {
-      if(!parts.copies[x / 2])
+  // inside[x]: the sides y that hold most markers of side x (sorted)
+  std::vector<std::vector<std::size_t> > sides_inside() const
+  {
+    const std::vector<std::pair<std::size_t, std::uint32_t> >& holders = m_parts.holders;
+    std::vector<std::vector<std::size_t> > inside(m_parts.sides.size());
+    for(std::size_t x = 0; x < m_parts.sides.size(); ++x) {
+      if(!m_parts.copies[x / 2])
         continue;
       const std::vector<std::size_t> m = markers(x);
       std::vector<std::uint32_t> hits; // the sides holding each marker
@@ -270,86 +307,124 @@ bool add_compositions(const Extraction_context<Surface>& context, std::vector<Sy
         it = run_end;
       }
     }
-    // A symmetry whose two sides lie in those of a larger one (an accidental
-    // partial similarity between two copies that a true symmetry maps
-    // whole) is no factor: its products would repeat its error on every copy.
+    return inside;
+  }
+
+  // A symmetry whose two sides lie in those of a larger one (an accidental
+  // partial similarity between two copies that a true symmetry maps
+  // whole) is no factor: its products would repeat its error on every copy.
+  std::vector<char> dominated(const std::vector<std::vector<std::size_t> >& inside) const
+  {
     auto holds = [&](std::size_t x, std::size_t y) { return std::binary_search(inside[x].begin(), inside[x].end(), y); };
-    std::vector<char> dominated(found.size(), 0);
-    for(std::size_t k = 0; k < found.size(); ++k)
+    std::vector<char> result(m_found.size(), 0);
+    for(std::size_t k = 0; k < m_found.size(); ++k)
       for(std::size_t y : inside[2 * k]) {
         const std::size_t j = y / 2;
-        if(j != k && found[j].region_area > found[k].region_area && holds(2 * k + 1, y % 2 ? 2 * j : 2 * j + 1))
-          dominated[k] = 1;
+        if(j != k && m_found[j].region_area > m_found[k].region_area && holds(2 * k + 1, y % 2 ? 2 * j : 2 * j + 1))
+          result[k] = 1;
       }
-    // pairs of sides (one of a new symmetry) where most markers of the first lie in the second
-    std::vector<Composition> candidates;
-    for(std::size_t x = 0; x < sides.size(); ++x)
+    return result;
+  }
+
+  // the products of pairs of sides (one of a new symmetry) where most markers of the first lie in the second
+  std::vector<Composition> candidates(const std::vector<std::vector<std::size_t> >& inside, std::size_t fresh) const
+  {
+    const std::vector<char> no_factor = dominated(inside);
+    std::vector<Composition> result;
+    for(std::size_t x = 0; x < m_parts.sides.size(); ++x)
       for(std::size_t y : inside[x])
-        if((x / 2 >= fresh || y / 2 >= fresh) && parts.copies[x / 2] && parts.copies[y / 2] && !dominated[x / 2] &&
-           !dominated[y / 2])
-          candidates.push_back(compose(x, y));
-    // the new ones (not among the found, nor the same as an earlier
-    // candidate), at most 2 `limit` grown in all
+        if((x / 2 >= fresh || y / 2 >= fresh) && m_parts.copies[x / 2] && m_parts.copies[y / 2] && !no_factor[x / 2] &&
+           !no_factor[y / 2])
+          result.push_back(compose(x, y));
+    return result;
+  }
+
+  // the new candidates (not among the found, nor the same as an earlier
+  // candidate), at most 2 `limit` grown in all
+  std::vector<Composition> distinct_products(const std::vector<Composition>& candidates)
+  {
     std::vector<Composition> distinct;
     std::vector<Eigen::Matrix4d> distinct_inverses;
     for(const Composition& c : candidates) {
-      if(parts.verified + distinct.size() >= 2 * limit)
+      if(m_parts.verified + distinct.size() >= 2 * m_limit)
         break;
-      bool repeated = parts.known(context, found, c.matrix);
+      bool repeated = m_parts.known(m_context, m_found, c.matrix);
       for(std::size_t k = 0; k < distinct.size() && !repeated; ++k)
-        repeated = context.same(c.matrix, distinct[k].matrix, distinct_inverses[k]);
+        repeated = m_context.same(c.matrix, distinct[k].matrix, distinct_inverses[k]);
       if(!repeated) {
         distinct.push_back(c);
         distinct_inverses.push_back(c.matrix.inverse());
       }
     }
-    parts.verified += distinct.size();
-    std::vector<Symmetry_record> made(distinct.size());
-    std::vector<std::vector<std::size_t> > made_images(distinct.size());
-    std::vector<char> kept(distinct.size(), 0);
+    m_parts.verified += distinct.size();
+    return distinct;
+  }
+
+  // Each product grown from the side it maps, refined and measured (in
+  // parallel): `kept[k]` if it maps copies, with its image.
+  void grow_products(const std::vector<Composition>& distinct, std::vector<Symmetry_record>& made,
+                     std::vector<std::vector<std::size_t> >& made_images, std::vector<char>& kept) const
+  {
     std::vector<std::size_t> slots(distinct.size());
     std::iota(slots.begin(), slots.end(), std::size_t(0));
     CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t k) {
-      if(progress && !(*progress)(0.))
+      if(m_progress && !(*m_progress)(0.))
         return false;
-      const std::vector<std::size_t>& seeds = sides[2 * distinct[k].first + distinct[k].first_side];
+      const std::vector<std::size_t>& seeds = m_parts.sides[2 * distinct[k].first + distinct[k].first_side];
       Eigen::Matrix4d T = distinct[k].matrix;
-      std::vector<std::size_t> region = grow_region(surface, T, seeds, context.tolerance);
+      std::vector<std::size_t> region = grow_region(m_surface, T, seeds, m_context.tolerance);
       if(region.size() < 4)
         return true;
       // a product carries the errors of both factors: a few ICP steps on a subset
-      T = refine(surface, T, subset(region_points(surface, region), 250), with_scale, 3);
-      region = grow_region(surface, T, seeds, context.tolerance);
+      T = refine(m_surface, T, subset(region_points(m_surface, region), 250), m_with_scale, 3);
+      region = grow_region(m_surface, T, seeds, m_context.tolerance);
       // only copies compose: a product must map whole parts too
-      if(context.measure(T, region, made[k])) {
-        made_images[k] = image_faces(surface, made[k], context.tolerance);
-        kept[k] = parts.maps_copies(surface, made[k].region_faces, made_images[k]) ? 1 : 0;
+      if(m_context.measure(T, region, made[k])) {
+        made_images[k] = image_faces(m_surface, made[k], m_context.tolerance);
+        kept[k] = m_parts.maps_copies(m_surface, made[k].region_faces, made_images[k]) ? 1 : 0;
       }
       made[k].composed = true;
       made[k].votes = 0;
       return true;
     });
-    fresh = found.size();
+  }
+
+  // the kept products that are new (not found, nor added in this round since
+  // `fresh`) appended to the found ones, up to `limit`; their images
+  std::vector<std::vector<std::size_t> > append_products(std::vector<Symmetry_record>& made,
+                                                         std::vector<std::vector<std::size_t> >& made_images,
+                                                         const std::vector<char>& kept, std::size_t fresh)
+  {
     std::vector<std::vector<std::size_t> > images;
-    for(std::size_t k = 0; k < made.size() && found.size() < limit; ++k) {
-      if(kept[k] && !parts.known(context, found, made[k].matrix)) {
-        bool duplicate = false; // of one added in this round
-        for(std::size_t j = fresh; j < found.size() && !duplicate; ++j)
-          duplicate = context.same(found[j].matrix, made[k].matrix);
+    for(std::size_t k = 0; k < made.size() && m_found.size() < m_limit; ++k) {
+      if(kept[k] && !m_parts.known(m_context, m_found, made[k].matrix)) {
+        bool duplicate = false;
+        for(std::size_t j = fresh; j < m_found.size() && !duplicate; ++j)
+          duplicate = m_context.same(m_found[j].matrix, made[k].matrix);
         if(!duplicate) {
-          found.push_back(std::move(made[k]));
+          m_found.push_back(std::move(made[k]));
           images.push_back(std::move(made_images[k]));
         }
       }
     }
-    if(found.size() == fresh)
-      break;
-    add_sides(fresh, std::move(images));
-    new_copies = new_copies || found.size() > fresh;
-    if(found.size() == fresh)
-      break;
+    return images;
   }
-  return new_copies;
+
+  const Extraction_context<Surface>& m_context;
+  const Surface& m_surface;
+  std::vector<Symmetry_record>& m_found;
+  Shared_parts& m_parts;
+  const std::size_t m_limit;
+  const bool m_with_scale;
+  Progress* m_progress;
+};
+
+// The rounds of products above: whether a new map of copies was found.
+template <class ConcurrencyTag, class Surface>
+bool add_compositions(const Extraction_context<Surface>& context, std::vector<Symmetry_record>& found, Shared_parts& parts,
+                      std::size_t limit, bool with_scale, Progress* progress = nullptr)
+{
+  return Product_search<ConcurrencyTag, Surface>(context, found, parts, limit, with_scale, progress).run();
 }
 
 } // namespace internal
