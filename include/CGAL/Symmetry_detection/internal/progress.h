@@ -106,9 +106,12 @@ public:
   };
 
 private:
-  // (under the mutex)
+  // (under the mutex; a thread that passed the first test of cancelled()
+  // while another thread's call refused must not ask again)
   void call(double fraction)
   {
+    if(cancelled())
+      return;
     m_reported = (std::max)(m_reported, fraction);
     if(!m_callback(m_reported))
       m_cancelled.store(true, std::memory_order_relaxed);
