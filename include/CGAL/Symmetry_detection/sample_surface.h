@@ -133,6 +133,109 @@ void point_set_coordinates(const PointRange& points, const NamedParameters& np, 
   }
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(!positions.empty(), "sample_surface: the point set is empty");
 }
+// A triangle of a mesh, in double coordinates.
+struct Mesh_triangle
+{
+  Eigen::Vector3d a, b, c, normal; // unit normal (zero for a degenerate triangle)
+  double area;
+};
+
+// The triangles of `mesh` in the order of `faces(mesh)`, their corners and
+// areas, checked (triangles with finite coordinates, at least one); false
+// once `progress` says the work is cancelled (asked every 65,536 faces: a
+// million faces take a second to reach the first fit).
+template <class PolygonMesh, class VertexPointMap>
+bool mesh_triangles(const PolygonMesh& mesh, VertexPointMap vpm, Progress& progress, std::vector<Mesh_triangle>& triangles,
+                    std::vector<std::array<Eigen::Vector3d, 3> >& corners, std::vector<double>& areas)
+{
+  triangles.reserve(static_cast<std::size_t>(num_faces(mesh)));
+  corners.reserve(triangles.capacity());
+  areas.reserve(triangles.capacity());
+  for(auto f : faces(mesh)) {
+    if(triangles.size() % 65536 == 65535 && !progress(0.))
+      return false;
+    Eigen::Vector3d p[3];
+    int n = 0;
+    for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
+      CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n < 3,
+          "sample_surface: the mesh has a face that is not a triangle (triangulate it first, e.g. with "
+          "PMP::triangulate_faces())");
+      const auto& q = get(vpm, v);
+      p[n++] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    }
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n == 3, "sample_surface: the mesh has a face with fewer than 3 vertices");
+    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(p[0].allFinite() && p[1].allFinite() && p[2].allFinite(),
+        "sample_surface: the mesh has a non-finite vertex coordinate");
+    const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
+    const double twice_area = cross.norm();
+    triangles.push_back({p[0], p[1], p[2], twice_area > 0 ? Eigen::Vector3d(cross / twice_area)
+                                                          : Eigen::Vector3d::Zero(), 0.5 * twice_area});
+    corners.push_back({p[0], p[1], p[2]});
+    areas.push_back(0.5 * twice_area);
+  }
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(!triangles.empty(), "sample_surface: the mesh has no face");
+  return true;
+}
+
+// The area, area centroid and invariant scale of the triangles, into
+// `result`; `cumulative` receives the running sums of the sampling weights
+// (area times the component's density), and the total is returned.
+inline double measure_triangles(const std::vector<Mesh_triangle>& triangles, const std::vector<double>& density,
+                                Sample_set& result, std::vector<double>& cumulative)
+{
+  cumulative.resize(triangles.size());
+  double weight = 0;
+  for(std::size_t i = 0; i < triangles.size(); ++i) {
+    const Mesh_triangle& t = triangles[i];
+    result.area += t.area;
+    weight += density[i] * t.area;
+    cumulative[i] = weight;
+    result.centroid += t.area * (t.a + t.b + t.c) / 3.;
+  }
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.area > 0 && std::isfinite(result.area),
+      "sample_surface: the surface has zero (or non-finite) area");
+  result.centroid /= result.area;
+  // E|x - m|^2 over a triangle = |g - m|^2 + sum |v_i - g|^2 / 12 (g its centroid).
+  double second_moment = 0;
+  for(const Mesh_triangle& t : triangles) {
+    const Eigen::Vector3d g = (t.a + t.b + t.c) / 3.;
+    second_moment += t.area * ((g - result.centroid).squaredNorm() +
+                               ((t.a - g).squaredNorm() + (t.b - g).squaredNorm() + (t.c - g).squaredNorm()) / 12.);
+  }
+  result.scale = std::sqrt(second_moment / result.area);
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.scale > 0, "sample_surface: the surface is degenerate (zero extent)");
+  return weight;
+}
+
+// Random points on the triangles, a triangle drawn by its weight (the
+// running sums `cumulative`, of total `weight`) and a point uniformly on it,
+// with the package's own seeded generator.
+class Triangle_sampler
+{
+public:
+  Triangle_sampler(const std::vector<Mesh_triangle>& triangles, const std::vector<double>& cumulative, double weight,
+                   unsigned int seed)
+      : m_triangles(triangles), m_cumulative(cumulative), m_weight(weight), m_rng(seed)
+  {}
+
+  // a point, and its triangle in `face`
+  Eigen::Vector3d operator()(std::size_t& face)
+  {
+    const double x = m_rng.uniform() * m_weight;
+    face = std::min<std::size_t>(std::upper_bound(m_cumulative.begin(), m_cumulative.end(), x) - m_cumulative.begin(),
+                                 m_triangles.size() - 1);
+    const Mesh_triangle& t = m_triangles[face];
+    const double s = std::sqrt(m_rng.uniform()), r = m_rng.uniform();
+    return Eigen::Vector3d((1. - s) * t.a + s * (1. - r) * t.b + s * r * t.c);
+  }
+
+private:
+  const std::vector<Mesh_triangle>& m_triangles;
+  const std::vector<double>& m_cumulative;
+  const double m_weight;
+  Random_generator m_rng;
+};
+
 // Appends the samples at corners of sharp edges (`Feature_corners`), at most
 // a quarter of the samples drawn, unless noise tilts the faces' normals by
 // the sharp angle: noise of a tenth of the mean edge length already makes
@@ -307,39 +410,12 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
 
-  // ---- triangles, areas, centroid and invariant scale ----------------------
-  struct Triangle { Eigen::Vector3d a, b, c, normal; double area; };
-  std::vector<Triangle> triangles;
+  // ---- triangles, their components' densities, area, centroid and scale ----
+  std::vector<internal::Mesh_triangle> triangles;
   std::vector<std::array<Eigen::Vector3d, 3> > corners; // of the triangles, for their components
   std::vector<double> areas;
-  triangles.reserve(static_cast<std::size_t>(num_faces(mesh)));
-  corners.reserve(triangles.capacity());
-  areas.reserve(triangles.capacity());
-  for(auto f : faces(mesh)) {
-    // (a million faces take a second to reach the first fit)
-    if(triangles.size() % 65536 == 65535 && !progress(0.))
-      return Sample_set();
-    Eigen::Vector3d p[3];
-    int n = 0;
-    for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
-      CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n < 3,
-          "sample_surface: the mesh has a face that is not a triangle (triangulate it first, e.g. with "
-          "PMP::triangulate_faces())");
-      const auto& q = get(vpm, v);
-      p[n++] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-    }
-    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n == 3, "sample_surface: the mesh has a face with fewer than 3 vertices");
-    CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(p[0].allFinite() && p[1].allFinite() && p[2].allFinite(),
-        "sample_surface: the mesh has a non-finite vertex coordinate");
-    const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
-    const double twice_area = cross.norm();
-    triangles.push_back({p[0], p[1], p[2], twice_area > 0 ? Eigen::Vector3d(cross / twice_area)
-                                                          : Eigen::Vector3d::Zero(), 0.5 * twice_area});
-    corners.push_back({p[0], p[1], p[2]});
-    areas.push_back(0.5 * twice_area);
-  }
-  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(!triangles.empty(), "sample_surface: the mesh has no face");
-
+  if(!internal::mesh_triangles(mesh, vpm, progress, triangles, corners, areas))
+    return Sample_set();
   Sample_set result;
   const internal::Corner_positions positions(corners);
   if(!progress(0.02))
@@ -347,38 +423,11 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   const std::vector<double> density = internal::triangle_densities(internal::triangle_components(positions), areas);
   if(!progress(0.04))
     return Sample_set();
-  std::vector<double> cumulative(triangles.size());
-  double weight = 0;
-  for(std::size_t i = 0; i < triangles.size(); ++i) {
-    const Triangle& t = triangles[i];
-    result.area += t.area;
-    weight += density[i] * t.area;
-    cumulative[i] = weight;
-    result.centroid += t.area * (t.a + t.b + t.c) / 3.;
-  }
-  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.area > 0 && std::isfinite(result.area),
-      "sample_surface: the surface has zero (or non-finite) area");
-  result.centroid /= result.area;
-  // E|x - m|^2 over a triangle = |g - m|^2 + sum |v_i - g|^2 / 12 (g its centroid).
-  double second_moment = 0;
-  for(const Triangle& t : triangles) {
-    const Eigen::Vector3d g = (t.a + t.b + t.c) / 3.;
-    second_moment += t.area * ((g - result.centroid).squaredNorm() +
-                               ((t.a - g).squaredNorm() + (t.b - g).squaredNorm() + (t.c - g).squaredNorm()) / 12.);
-  }
-  result.scale = std::sqrt(second_moment / result.area);
-  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.scale > 0, "sample_surface: the surface is degenerate (zero extent)");
+  std::vector<double> cumulative;
+  const double weight = internal::measure_triangles(triangles, density, result, cumulative);
 
-  // ---- area-uniform sampling of each component, with our own seeded generator
-  internal::Random_generator rng(p.seed);
-  auto draw = [&](std::size_t& face) {
-    const double x = rng.uniform() * weight;
-    face = std::min<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin(),
-                                 triangles.size() - 1);
-    const Triangle& t = triangles[face];
-    const double s = std::sqrt(rng.uniform()), r = rng.uniform();
-    return Eigen::Vector3d((1. - s) * t.a + s * (1. - r) * t.b + s * r * t.c);
-  };
+  // ---- area-uniform sampling of each component
+  internal::Triangle_sampler draw(triangles, cumulative, weight, p.seed);
   std::vector<Sample> drawn(n_samples);
   for(Sample& s : drawn)
     s.point = draw(s.face);
