@@ -398,9 +398,11 @@ TEST(DetectSymmetries, EveryKindOfSymmetryIsFoundAsItsKind)
         }
         break;
       }
-      case SD::Symmetry_kind::translation:
-        EXPECT_LT((sd_test::eigen(match->translation()).cwiseAbs() - (R * Eigen::Vector3d(4, 0, 0) * w).cwiseAbs()).norm(), 0.005 * diag);
+      case SD::Symmetry_kind::translation: {
+        const Eigen::Vector3d t = sd_test::eigen(match->translation()), v = w * R * Eigen::Vector3d(4, 0, 0);
+        EXPECT_LT(std::min((t - v).norm(), (t + v).norm()), 0.005 * diag); // T or its inverse
         break;
+      }
       case SD::Symmetry_kind::point_reflection:
         ASSERT_TRUE(match->center());
         EXPECT_LT((sd_test::eigen(*match->center()) - image(Eigen::Vector3d::Zero())).norm(), 0.005 * diag);
@@ -452,7 +454,10 @@ TEST(DetectSymmetries, EachParameterOfTheStagesHasItsEffect)
   ASSERT_EQ(in_other.size(), plain.first.size());
   for(std::size_t k = 0; k < in_other.size(); ++k) {
     const Other::Aff_transformation_3 A = in_other[k].transformation();
-    EXPECT_DOUBLE_EQ(A.m(0, 3), plain.first[k].matrix()(0, 3));
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 4; ++j)
+        EXPECT_DOUBLE_EQ(A.m(i, j), plain.first[k].matrix()(i, j)) << "symmetry " << k;
+    EXPECT_EQ(in_other[k].region(), plain.first[k].region());
   }
 }
 
