@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <limits>
 #include <numeric>
 
 namespace SD = CGAL::Symmetry_detection;
@@ -382,4 +384,44 @@ TEST(DetectOrbits, DeterministicForSeedAndThreads)
     EXPECT_EQ(a[k].generator_matrices().front(), b[k].generator_matrices().front());
     EXPECT_EQ(a[k].members(), b[k].members());
   }
+}
+
+TEST(DetectOrbits, CallbackCancelsAtTheStartOrTheEndAndWritesNothing)
+{
+  // a ring of six: the callback is asked with fractions that never decrease,
+  // from 0 up to 1 (those between depend on the time taken); a callback that
+  // never refuses gives the orbits of no callback, and refusing at its first
+  // call or at its last (the report of 1) writes no orbit and is not asked again
+  sd_test::Random rnd(78);
+  const Eigen::Vector3d axis = rnd.unit_vector(), c = rnd.in_ball(3.);
+  const Mesh ring = sd_test::copies(small_blob(), sd_test::powers(sd_test::screw(axis, c, M_PI / 3, 0), 6, base_placement(rnd, c, axis)));
+  std::vector<sd_test::Symmetry> symmetries;
+  SD::detect_symmetries<Par>(ring, std::back_inserter(symmetries));
+  std::vector<sd_test::Orbit> plain;
+  SD::detect_orbits(symmetries, std::back_inserter(plain));
+  ASSERT_FALSE(plain.empty());
+  auto run = [&](const std::function<bool(double)>& answer, std::vector<double>& seen) {
+    std::vector<sd_test::Orbit> orbits;
+    const std::function<bool(double)> callback = [&](double x) {
+      seen.push_back(x);
+      return answer(x);
+    };
+    SD::detect_orbits(symmetries, std::back_inserter(orbits), SDP::callback(callback));
+    return orbits;
+  };
+  std::vector<double> all;
+  const std::vector<sd_test::Orbit> full = run([](double) { return true; }, all);
+  ASSERT_EQ(full.size(), plain.size());
+  for(std::size_t k = 0; k < full.size(); ++k)
+    EXPECT_EQ(full[k].members(), plain[k].members());
+  ASSERT_GE(all.size(), 2u);
+  EXPECT_EQ(all.front(), 0.);
+  EXPECT_TRUE(std::is_sorted(all.begin(), all.end()));
+  EXPECT_EQ(all.back(), 1.);
+  std::vector<double> first, last;
+  EXPECT_TRUE(run([](double) { return false; }, first).empty());
+  EXPECT_EQ(first.size(), 1u);
+  EXPECT_TRUE(run([](double x) { return x < 1.; }, last).empty());
+  EXPECT_EQ(last.back(), 1.);
+  EXPECT_EQ(std::count(last.begin(), last.end(), 1.), 1);
 }

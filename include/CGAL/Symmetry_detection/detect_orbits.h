@@ -12,6 +12,7 @@
 #include <CGAL/Symmetry_detection/internal/orbit_lattice.h>
 #include <CGAL/Symmetry_detection/internal/pluggable_parameters.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
+#include <CGAL/Symmetry_detection/internal/progress.h>
 
 #include <CGAL/Default.h>
 
@@ -28,10 +29,12 @@ namespace internal {
 
 // The orbits among `symmetries`, by decreasing votes, as detect_orbits()
 // documents it; `statistics` are those of their detection.
+// Once `progress` says the work is cancelled (asked before each search and
+// each fit), no orbit.
 template <class OrbitRansac, class LieAlgebraMap, class Metric>
 std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmetries,
                                       const Detection_statistics& statistics, const LieAlgebraMap& lie,
-                                      const Metric& metric, unsigned int seed)
+                                      const Metric& metric, unsigned int seed, Progress& progress)
 {
   static_assert(LieAlgebraMap::is_orbit_linear,
                 "detect_orbits: the LieAlgebraMap must be linear along orbits (the powers of a transformation on a "
@@ -49,7 +52,10 @@ std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmet
   // (rotations and screws go together: a rotation refined on a coarse mesh
   // may slide a little along its axis, and the fit decides which it is)
   const Symmetry_kind kinds[] = {Symmetry_kind::rotation, Symmetry_kind::translation, Symmetry_kind::similarity};
-  for(Symmetry_kind kind : kinds) {
+  for(std::size_t k = 0; k < 3; ++k) {
+    const Symmetry_kind kind = kinds[k];
+    if(!progress(k / 3.))
+      return std::vector<Orbit_record>();
     std::vector<std::size_t> group;
     typedef OrbitRansac Ransac;
     std::vector<typename Ransac::Log_vector> logs;
@@ -64,6 +70,8 @@ std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmet
     std::vector<typename Ransac::Subspace> subspaces;
     ransac.detect(logs, weights, std::back_inserter(subspaces));
     for(auto& subspace : subspaces) {
+      if(!progress((k + 0.5) / 3.))
+        return std::vector<Orbit_record>();
       for(std::size_t& i : subspace.inliers)
         i = group[i];
       Orbit_record orbit;
@@ -71,6 +79,8 @@ std::vector<Orbit_record> find_orbits(const std::vector<Symmetry_record>& symmet
         orbits.push_back(std::move(orbit));
     }
   }
+  if(!progress.report(1.))
+    return std::vector<Orbit_record>();
   std::stable_sort(orbits.begin(), orbits.end(),
                    [](const Orbit_record& a, const Orbit_record& b) { return a.votes > b.votes; });
   return orbits;
@@ -109,7 +119,12 @@ Each subspace is then fitted with a lattice:
   (instances) is \f$ \alpha / \beta \f$ of the least-squares line
   \f$ a = \alpha - \beta m \f$ through the members' multiples \f$ m \f$
   and region areas \f$ a \f$ (\f$ G^m \f$ maps all but \f$ m \f$ of the
-  \f$ n \f$ instances), at least one more than the largest multiple;
+  \f$ n \f$ instances), at least one more than the largest multiple; for
+  similarities (a spiral), whose instances' areas grow by
+  \f$ q = w^2 \f$ per step, the median over the members of the \f$ n \f$
+  for which \f$ G^m \f$ maps \f$ (q^{n-m} - 1) / (q^n - 1) \f$ of the
+  area (\f$ q^m \f$ times that when it shrinks), at least one more than
+  the largest multiple;
 - a plane or space of translations: the shortest independent members span
   the lattice (Gauss-reduced, refined by least squares), and the members
   that are integer combinations of them are kept (at least k + 1); the
@@ -145,6 +160,11 @@ copies). A single rotation of order 2 is no orbit.
   \cgalParamType{a model of `AdjointInvariantMetric`}
   \cgalParamDefault{`Adjoint_invariant_metric<>(1\, 1\, 1\, 0.02)`}
 \cgalParamNEnd
+\cgalParamNBegin{callback}
+  \cgalParamDescription{called with the progress in [0\, 1] before each kind's search and each fit (at most every 20 ms) and at the end; returning `false` cancels: no orbit is written\, within one search of one kind (the RANSAC of `OrbitRansac`)}
+  \cgalParamType{`std::function<bool(double)>`}
+  \cgalParamDefault{none}
+\cgalParamNEnd
 \cgalNamedParamsEnd
 
 \pre the symmetries come from one detection (they share its `Symmetry::detection()`).
@@ -168,9 +188,10 @@ OutputIterator detect_orbits(const std::vector<Symmetry<GeomTraits, FaceDescript
   typedef internal::Pluggable<NamedParameters> Pluggable;
   typedef typename CGAL::Default::Get<OrbitRansac, Orbit_ransac<Symmetry_traits_3<>, typename Pluggable::Metric> >::type
       Ransac;
+  internal::Progress progress = internal::Progress::of(np);
   std::vector<internal::Orbit_record> orbits =
       internal::find_orbits<Ransac>(internal::records_of(symmetries), symmetries.front().detection(),
-                                    Pluggable::lie_algebra_map(np), Pluggable::metric(np), seed);
+                                    Pluggable::lie_algebra_map(np), Pluggable::metric(np), seed, progress);
   for(internal::Orbit_record& o : orbits)
     *out++ = Orbit<GeomTraits>(std::move(o));
   return out;
