@@ -810,6 +810,47 @@ TEST(DetectSymmetries, AsymmetricShapeHasNoLargeSymmetry)
   }
 }
 
+// n points uniform in the unit cube, each with a random unit normal
+std::vector<Point_with_normal> scattered_points(std::size_t n, unsigned seed)
+{
+  sd_test::Random rnd(seed);
+  std::vector<Point_with_normal> points;
+  for(std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d normal = rnd.unit_vector();
+    const double x = rnd.uniform(), y = rnd.uniform(), z = rnd.uniform();
+    points.emplace_back(sd_test::K::Point_3(x, y, z), sd_test::K::Vector_3(normal.x(), normal.y(), normal.z()));
+  }
+  return points;
+}
+
+TEST(DetectSymmetries, PointsScatteredInAVolumeShowNoNoiseAndNoSymmetry)
+{
+  // Points filling a volume are no surface: their fits' residuals grow with
+  // the neighbourhood (like its radius), which is no noise. The fixed test
+  // (noise if a residual grows by less than a quarter over a doubling) sat on
+  // a volume's growth, 2^(1/3): seed 5 of 3000 points and seed 20 of 5000 got
+  // a noise level of 7-8% of the scale, a tolerance of a point spacing, and
+  // partial similarities everywhere (10k points of the worst-case benchmark:
+  // 24 of them). Every draw now has none, as is and under a similarity.
+  for(std::size_t n : {3000u, 5000u})
+    for(unsigned seed = 1; seed <= 24; ++seed) {
+      const SD::Sample_set samples = SD::sample_surface<Par>(scattered_points(n, seed), scan_maps);
+      EXPECT_EQ(samples.noise.level, 0.) << n << " points, seed " << seed;
+    }
+  sd_test::Random rnd(58);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 3., 100.);
+    std::vector<Point_with_normal> points = scattered_points(3000, 5);
+    for(Point_with_normal& p : points) {
+      const Eigen::Vector4d x = F * Eigen::Vector4d(p.first.x(), p.first.y(), p.first.z(), 1.);
+      const Eigen::Vector3d n =
+          (F.topLeftCorner<3, 3>() * Eigen::Vector3d(p.second.x(), p.second.y(), p.second.z())).normalized();
+      p = Point_with_normal(sd_test::K::Point_3(x.x(), x.y(), x.z()), sd_test::K::Vector_3(n.x(), n.y(), n.z()));
+    }
+    EXPECT_TRUE(detect_points(points).empty()) << "trial " << trial;
+  }
+}
+
 TEST(DetectSymmetries, DeterministicForSeedAndThreads)
 {
   const Copies_scene scene(52, random_placements(53, 3));

@@ -73,7 +73,8 @@ struct Sample_set
   {
     /// RMS distance of the surface to smooth quadrics fitted on the smallest
     /// neighbourhoods (input units): the noise level, or the tessellation's
-    /// deviation on a clean mesh
+    /// deviation on a clean mesh; 0 for points that fill a volume rather than
+    /// lie near a surface (their spread is no noise)
     double level = 0;
     /// median standard error that the noise gives the fitted curvatures (1 / input units)
     double curvature_error = 0;

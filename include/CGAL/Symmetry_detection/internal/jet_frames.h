@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -183,7 +184,15 @@ inline double noise_of_fits(double residual_n, double residual_2n)
 // of noise: one that grows by half over a doubling is the shape departing
 // from a quadric (a tooth, a crease), which a larger fit would blur, and
 // one of 0 is an exact surface (see exact_if_rounding()).
-// Both are functions of the surface, not of its placement or scale.
+//
+// Points that fill a volume are no surface, and their spread is no noise:
+// their residuals grow like the radius, as across a crease, but by 2^(1/3)
+// over a doubling, on which the quarter above is a coin flip. Where no level
+// measured has a median residual below 0.3 of its median radius (a volume's
+// are about 0.35, the quadric absorbing some of a ball's r/sqrt(5); a noisy
+// surface's fall with the neighbourhood, below 0.2 for the test scenes with
+// two mean edges of noise), the level is 0, `least_level` too.
+// All of it is a function of the surface, not of its placement or scale.
 // The fits are independent: parallel when `ConcurrencyTag` asks.
 template <class ConcurrencyTag>
 Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vector<Eigen::Vector3d>& orientation,
@@ -201,6 +210,7 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
     double residual, curvature_error, relative;
     bool ok;
   };
+  double least_spread = std::numeric_limits<double>::infinity(); // of all levels' median residual / radius
   auto measure = [&](std::size_t n) {
     Level level{n, std::vector<double>(subset.size(), std::nan("")), 0., 0., 0., false};
     std::vector<double> relative, residual, error;
@@ -227,6 +237,13 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
     if(residual.empty())
       return level;
     level.residual = median(residual);
+    std::vector<double> radii2;
+    for(const Jet_fit& fit : fits)
+      if(fit.ok)
+        radii2.push_back(fit.radius2);
+    const double radius = std::sqrt(median(radii2));
+    if(radius > 0)
+      least_spread = (std::min)(least_spread, level.residual / radius);
     level.ok = !relative.empty();
     if(level.ok) {
       level.curvature_error = median(error);
@@ -264,6 +281,10 @@ Sample_set::Noise measure_noise(const std::vector<Sample>& drawn, const std::vec
       next = measure(2 * level.n);
     else
       break;
+  }
+  if(least_spread > 0.3) { // a volume (see above)
+    noise.level = 0.;
+    noise.curvature_error = 0.;
   }
   return noise;
 }
