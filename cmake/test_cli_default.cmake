@@ -1,9 +1,12 @@
 # The command-line program on its built-in scene writes a JSON file with every
 # field of doc/Symmetry_detection/result-format.md, and finds the scene's three symmetries first;
-# --regions and --regions-dir write the regions as PLY files (one per symmetry in the folder).
+# --regions and --regions-dir write the regions as PLY files (one per symmetry in the folder),
+# --svg the report, with one group per symmetry.
 file(REMOVE_RECURSE "${WORK}/default_regions")
+file(REMOVE "${WORK}/default_report.svg")
 execute_process(COMMAND "${PROGRAM}" --json "${WORK}/default.json" --regions "${WORK}/default_regions.ply"
-                        --regions-dir "${WORK}/default_regions" --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+                        --regions-dir "${WORK}/default_regions" --svg "${WORK}/default_report.svg" --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "default run failed (${rc})")
 endif()
@@ -75,4 +78,13 @@ foreach(ply "${WORK}/default_regions.ply" "${WORK}/default_regions/symmetry_0.pl
     message(FATAL_ERROR "${ply} is not a binary PLY with a property symmetry")
   endif()
 endforeach()
+file(READ "${WORK}/default_report.svg" svg)
+if(NOT svg MATCHES "^<\\?xml" OR NOT svg MATCHES "</svg>\n$")
+  message(FATAL_ERROR "default_report.svg is not a whole SVG file")
+endif()
+string(REGEX MATCHALL "<g class=\"symmetry\" id=\"symmetry-[0-9]+\"" groups "${svg}")
+list(LENGTH groups n_groups)
+if(NOT n_groups EQUAL n_symmetries)
+  message(FATAL_ERROR "the report has ${n_groups} symmetry groups for ${n_symmetries} symmetries")
+endif()
 message(STATUS "${out}")

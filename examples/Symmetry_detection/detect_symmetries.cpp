@@ -1,10 +1,12 @@
 // detect_symmetries: the package's command-line program. Reads a mesh or a
 // point set with normals (.xyz/.pwn/.ply, normals estimated if absent), runs
-// CGAL::Symmetry_detection::detect_symmetries() and writes what it found as
-// JSON (doc/Symmetry_detection/result-format.md) and as a table on standard output.
+// the stages of CGAL::Symmetry_detection::detect_symmetries() and writes what
+// it found as JSON (doc/Symmetry_detection/result-format.md) and as a table
+// on standard output; on request, the regions as PLY and a report as SVG.
 //
-//   detect_symmetries [INPUT] [--json OUT.json] [--regions OUT.ply] [--regions-dir DIR] [--seed N] [--samples N]
-//                     [--threads N] [--no-reflections] [--no-orbits] [--no-group] [--rigid] [--quiet]
+//   detect_symmetries [INPUT] [--json OUT.json] [--regions OUT.ply] [--regions-dir DIR] [--svg OUT.svg]
+//                     [--seed N] [--samples N] [--threads N] [--no-reflections] [--no-orbits] [--no-group]
+//                     [--rigid] [--quiet]
 //
 // With no INPUT it runs on a built-in scene and says which.
 
@@ -14,8 +16,10 @@
 #include "write_results.h"  // the table and the JSON
 
 #include <CGAL/Symmetry_detection/write_regions_PLY.h>
+#include <CGAL/Symmetry_detection/write_report_SVG.h>
 
 #include <CGAL/Symmetry_detection/detect_orbits.h>
+#include <CGAL/Symmetry_detection/extract_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 #include <CGAL/exceptions.h>
 
@@ -30,6 +34,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -49,7 +54,7 @@ namespace {
 
 struct Options
 {
-  std::string input, json, regions, regions_dir;
+  std::string input, json, regions, regions_dir, svg;
   unsigned seed = 0;
   std::size_t samples = SD::parameters::defaults::number_of_samples;
   int threads = 0;
@@ -116,6 +121,11 @@ Options parse(int argc, char** argv)
       if(!v)
         fail("option " + a + " needs a " + (a == "--regions" ? "file name" : "directory"));
       (a == "--regions" ? o.regions : o.regions_dir) = v;
+    } else if(a == "--svg") {
+      const char* v = next();
+      if(!v)
+        fail("option --svg needs a file name");
+      o.svg = v;
     } else if(a == "--seed")
       o.seed = number<unsigned>(a, next());
     else if(a == "--samples") // pairing is quadratic in them: 10,000 took 39 s on an 89k-face mesh
@@ -134,7 +144,7 @@ Options parse(int argc, char** argv)
       o.quiet = true;
     else if(a == "--help" || a == "-h") {
       std::cout << "usage: detect_symmetries [INPUT.off|.ply|.obj|.stl|.xyz|.pwn] [--json OUT.json|-] [--seed N] [--samples N]\n"
-                   "                         [--regions OUT.ply] [--regions-dir DIR]\n"
+                   "                         [--regions OUT.ply] [--regions-dir DIR] [--svg OUT.svg]\n"
                    "                         [--threads N] [--no-reflections] [--no-orbits] [--no-group] [--rigid] [--quiet]\n";
       std::exit(0);
     } else if(!a.empty() && a[0] == '-')
@@ -202,6 +212,62 @@ double ms_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The votes and their modes, kept for the report only (the votes of a
+// continuum of near-symmetries take hundreds of MB).
+struct Voting
+{
+  SD::Transformation_cloud cloud;
+  std::vector<SD::Cluster> clusters;
+};
+
+// The four stages of detect_symmetries() one by one, as it chains them (the
+// same symmetries and statistics; a test checks it), each reporting its
+// progress in its part of [0, 1]. A cancelled stage ends the program. The
+// votes and modes are returned if `keep`, else released.
+template <class Input, class NamedParameters, class Symmetry>
+Voting detect(const Input& input, const NamedParameters& np, const std::function<bool(double)>& progress,
+              bool keep, std::vector<Symmetry>& symmetries, SD::Detection_statistics& stats)
+{
+  typedef CGAL::Parallel_if_available_tag Tag;
+  auto part = [&](double a, double b) {
+    return std::function<bool(double)>([&progress, a, b](double x) { return progress(a + (b - a) * x); });
+  };
+  Voting voting;
+  auto t = std::chrono::steady_clock::now();
+  const SD::Sample_set samples = SD::sample_surface<Tag>(input, np.callback(part(0., 0.2)));
+  const double sampling_ms = ms_since(t);
+  stop_if_interrupted();
+  t = std::chrono::steady_clock::now();
+  voting.cloud = SD::pair_samples<Tag>(samples, np.callback(part(0.2, 0.5)));
+  const double pairing_ms = ms_since(t);
+  stop_if_interrupted();
+  t = std::chrono::steady_clock::now();
+  voting.clusters = SD::cluster_transformations<Tag>(voting.cloud, np.callback(part(0.5, 0.7)));
+  const double clustering_ms = ms_since(t);
+  stop_if_interrupted();
+  SD::extract_symmetries<Tag>(input, samples, voting.cloud, voting.clusters, std::back_inserter(symmetries),
+                              SD::parameters::statistics(&stats, np.callback(part(0.7, 1.))));
+  stats.timings_ms[0] = sampling_ms;
+  stats.timings_ms[1] = pairing_ms;
+  stats.timings_ms[2] = clustering_ms;
+  if(!keep)
+    voting = Voting();
+  return voting;
+}
+
+// --svg: the report of write_report_SVG()
+template <class Input, class InputNamedParameters, class Symmetry>
+void write_report(const Input& input, const InputNamedParameters& input_np, const std::vector<Symmetry>& symmetries,
+                  const Voting& voting, const Options& options)
+{
+  if(options.svg.empty())
+    return;
+  std::ostringstream os;
+  if(!SD::write_report_SVG(os, input, symmetries, voting.cloud, voting.clusters, input_np))
+    fail("cannot write the report");
+  write_file(options.svg, os.str());
+}
+
 // The stages on `input` (a mesh, or a point set with `input_np` naming its
 // maps), the orbits and the group, then the table and the JSON.
 template <class Symmetry, class Input, class InputNamedParameters>
@@ -216,12 +282,12 @@ void run(const Input& input, const InputNamedParameters& input_np, const Options
     shown = percent;
     return !interrupted;
   };
-  SD::detect_symmetries<CGAL::Parallel_if_available_tag>(
-      input, std::back_inserter(r.symmetries),
-      SD::parameters::statistics(&r.stats,
-          SD::parameters::rigid_only(options.rigid,
-              SD::parameters::reflections(options.reflections,
-                  input_np.number_of_samples(options.samples).random_seed(options.seed).callback(progress)))));
+  const Voting voting =
+      detect(input,
+             SD::parameters::rigid_only(options.rigid,
+                 SD::parameters::reflections(options.reflections,
+                     input_np.number_of_samples(options.samples).random_seed(options.seed))),
+             progress, !options.svg.empty(), r.symmetries, r.stats);
   stop_if_interrupted();
   const auto orbits_start = std::chrono::steady_clock::now();
   if(options.orbits)
@@ -244,6 +310,7 @@ void run(const Input& input, const InputNamedParameters& input_np, const Options
   if(!options.json.empty())
     write_file(options.json, results_json(r));
   write_regions(input, input_np, r.symmetries, options);
+  write_report(input, input_np, r.symmetries, voting, options);
 }
 
 template <class R>

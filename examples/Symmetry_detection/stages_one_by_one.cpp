@@ -4,9 +4,11 @@
 // algebra, in the normalised coordinates of the votes: the map's exp and the
 // cloud's normalisation give it back in the input's coordinates; the
 // extraction grows its region and refines it. With the same named parameters
-// throughout, the stages give what detect_symmetries() gives.
+// throughout, the stages give what detect_symmetries() gives. Their outputs
+// also make a picture: write_report_SVG() draws the regions, the voting
+// space and the sizes of its modes.
 //
-//   stages_one_by_one [mesh.off]   (default: CGAL's data set, meshes/fandisk.off)
+//   stages_one_by_one [mesh.off [report.svg]]   (default: CGAL's data set, meshes/fandisk.off; report.svg)
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -18,8 +20,10 @@
 #include <CGAL/Symmetry_detection/extract_symmetries.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
+#include <CGAL/Symmetry_detection/write_report_SVG.h>
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -31,6 +35,7 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 int main(int argc, char** argv)
 {
   const std::string file = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/fandisk.off");
+  const std::string report = argc > 2 ? argv[2] : "report.svg";
   Mesh mesh;
   if(!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(file, mesh) || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "cannot read a triangle mesh from " << file << std::endl;
@@ -71,6 +76,15 @@ int main(int argc, char** argv)
   for(const Symmetry& s : symmetries)
     std::cout << "  " << SD::to_string(s.kind()) << ", " << s.votes() << " votes, on " << 100 * s.area_ratio()
               << "% of the area\n";
+
+  // 5. a report of them: the mesh in three views with the regions, planes and
+  // axes; the votes, by the symmetry of their mode; the modes' sizes
+  std::ofstream svg(report);
+  if(!SD::write_report_SVG(svg, mesh, symmetries, cloud, clusters) || !svg.flush()) {
+    std::cerr << "cannot write " << report << std::endl;
+    return 1;
+  }
+  std::cout << "report written to " << report << "\n";
 
   // the same as the whole pipeline
   std::vector<Symmetry> at_once;

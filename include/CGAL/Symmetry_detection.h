@@ -31,5 +31,6 @@
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 #include <CGAL/Symmetry_detection/orient_normals.h>
 #include <CGAL/Symmetry_detection/write_regions_PLY.h>
+#include <CGAL/Symmetry_detection/write_report_SVG.h>
 
 #endif // CGAL_SYMMETRY_DETECTION_H

@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_detection/extract_symmetries.h>
 #include <CGAL/Symmetry_detection/find_symmetry_group.h>
 #include <CGAL/Symmetry_detection/orient_normals.h>
+#include <CGAL/Symmetry_detection/write_report_SVG.h>
 
 #include "brute_force_group.h"
 #include "expect_precondition.h"
@@ -28,10 +29,14 @@
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -849,6 +854,95 @@ TEST(DetectSymmetries, PointsScatteredInAVolumeShowNoNoiseAndNoSymmetry)
     }
     EXPECT_TRUE(detect_points(points).empty()) << "trial " << trial;
   }
+}
+
+// The elements of an SVG (XML) tree named `name` whose attribute `class` is
+// `cls` (any class if empty), at any depth.
+void collect_svg(const boost::property_tree::ptree& tree, const std::string& name, const std::string& cls,
+                 std::vector<const boost::property_tree::ptree*>& out)
+{
+  for(const auto& child : tree) {
+    if(child.first == name && (cls.empty() || child.second.get<std::string>("<xmlattr>.class", "") == cls))
+      out.push_back(&child.second);
+    collect_svg(child.second, name, cls, out);
+  }
+}
+
+std::size_t count_svg(const boost::property_tree::ptree& tree, const std::string& name)
+{
+  std::vector<const boost::property_tree::ptree*> found;
+  collect_svg(tree, name, "", found);
+  return found.size();
+}
+
+// The report of `symmetries` parses as XML and holds, for each symmetry in
+// order, one group of its colour with its legend line and its votes (a
+// detected symmetry's votes are in the cloud) and, for each symmetry with a
+// plane or an axis, that plane's polygon or that axis's segment in a view.
+template <class Symmetry>
+void expect_report_of(const std::string& svg, const std::vector<Symmetry>& symmetries)
+{
+  boost::property_tree::ptree tree;
+  std::istringstream is(svg);
+  ASSERT_NO_THROW(boost::property_tree::read_xml(is, tree));
+  std::vector<const boost::property_tree::ptree*> groups;
+  collect_svg(tree, "g", "symmetry", groups);
+  ASSERT_EQ(groups.size(), symmetries.size());
+  for(std::size_t k = 0; k < groups.size(); ++k) {
+    const boost::property_tree::ptree& g = *groups[k];
+    EXPECT_EQ(g.get<std::string>("<xmlattr>.id"), "symmetry-" + std::to_string(k));
+    const CGAL::IO::Color c = SD::internal::region_color(k, false);
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", c.red(), c.green(), c.blue());
+    EXPECT_EQ(g.get<std::string>("<xmlattr>.fill"), hex);
+    EXPECT_EQ(count_svg(g, "text"), 1u) << k;
+    if(!symmetries[k].is_composed()) {
+      EXPECT_GT(count_svg(g, "circle"), 0u) << "no votes drawn for symmetry " << k;
+    }
+    if(symmetries[k].plane()) {
+      EXPECT_GE(count_svg(g, "polygon"), 1u) << k;
+    }
+    if(symmetries[k].axis()) {
+      EXPECT_GE(count_svg(g, "line"), 1u) << k;
+    }
+  }
+  // the three views and the cluster curve
+  EXPECT_GE(count_svg(tree, "clipPath"), 3u);
+  EXPECT_EQ(count_svg(tree, "polyline"), 1u);
+}
+
+TEST(WriteReportSVG, ThreeCopiesAsMeshAndAsPointSet)
+{
+  // the stages on the three copies (a mesh, then its vertices with normals):
+  // the report has a group for each of the three symmetries
+  const Copies_scene scene(41, random_placements(42, 3));
+  {
+    const SD::Sample_set samples = SD::sample_surface<Par>(scene.mesh);
+    const SD::Transformation_cloud cloud = SD::pair_samples<Par>(samples);
+    const std::vector<SD::Cluster> clusters = SD::cluster_transformations<Par>(cloud);
+    std::vector<sd_test::Symmetry> found;
+    SD::extract_symmetries<Par>(scene.mesh, samples, cloud, clusters, std::back_inserter(found));
+    ASSERT_GE(found.size(), 3u);
+    std::ostringstream os;
+    ASSERT_TRUE(SD::write_report_SVG(os, scene.mesh, found, cloud, clusters));
+    expect_report_of(os.str(), found);
+    // the views draw at most 8,000 triangles each (the 48k of the scene decimated)
+    boost::property_tree::ptree tree;
+    std::istringstream is(os.str());
+    boost::property_tree::read_xml(is, tree);
+    EXPECT_GT(count_svg(tree, "polygon"), 3000u);
+    EXPECT_LT(count_svg(tree, "polygon"), 3 * 8000u + 100);
+  }
+  const std::vector<Point_with_normal> points = scan_of(scene.mesh);
+  const SD::Sample_set samples = SD::sample_surface<Par>(points, scan_maps);
+  const SD::Transformation_cloud cloud = SD::pair_samples<Par>(samples);
+  const std::vector<SD::Cluster> clusters = SD::cluster_transformations<Par>(cloud);
+  std::vector<sd_test::Point_symmetry> found;
+  SD::extract_symmetries<Par>(points, samples, cloud, clusters, std::back_inserter(found), scan_maps);
+  ASSERT_GE(found.size(), 3u);
+  std::ostringstream os;
+  ASSERT_TRUE(SD::write_report_SVG(os, points, found, cloud, clusters, scan_maps));
+  expect_report_of(os.str(), found);
 }
 
 TEST(DetectSymmetries, DeterministicForSeedAndThreads)

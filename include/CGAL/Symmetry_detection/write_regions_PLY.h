@@ -6,28 +6,15 @@
 
 #include <CGAL/Symmetry_detection/Symmetry.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
+#include <CGAL/Symmetry_detection/internal/region_labels.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/IO/Color.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh/IO/PLY.h>
-#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/Dynamic_property_map.h>
-#include <CGAL/centroid.h>
-#include <CGAL/property_map.h>
 
-#include <boost/iterator/function_output_iterator.hpp>
-#include <boost/graph/graph_traits.hpp>
-
-#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <type_traits>
@@ -35,27 +22,6 @@
 
 namespace CGAL {
 namespace Symmetry_detection {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-// The colour of the k-th symmetry's region (its image: `light`): hues
-// around the circle by the golden angle, so that neighbours in the list
-// differ.
-inline CGAL::IO::Color region_color(std::size_t k, bool light)
-{
-  const double hue = std::fmod(0.61803398875 * static_cast<double>(k), 1.) * 6.;
-  const double s = light ? 0.35 : 0.85, v = light ? 1. : 0.85;
-  const int sector = static_cast<int>(hue) % 6;
-  const double f = hue - std::floor(hue);
-  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
-  auto byte = [](double x) { return static_cast<unsigned char>(std::lround(255. * x)); };
-  return CGAL::IO::Color(byte(rgb[sector][0]), byte(rgb[sector][1]), byte(rgb[sector][2]));
-}
-
-} // namespace internal
-/// \endcond
 
 /*!
 \ingroup PkgSymmetryDetectionRef
@@ -99,50 +65,17 @@ bool write_regions_PLY(std::ostream& os, const PolygonMesh& mesh,
                        const std::vector<Symmetry<GeomTraits, FaceDescriptor> >& symmetries,
                        const NamedParameters& np = CGAL::parameters::default_values())
 {
-  typedef typename GeomTraits::Point_3 Point_3;
-  typedef CGAL::Surface_mesh<Point_3> Out_mesh;
-  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  typedef typename internal::Labelled_mesh<GeomTraits>::Mesh Out_mesh;
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
-  static_assert(std::is_same<face_descriptor, FaceDescriptor>::value,
-                "write_regions_PLY: the symmetries must be those of this mesh type");
   // a Surface_mesh copy, whose PLY writer writes its face properties
-  Out_mesh out;
-  auto face_of = get(CGAL::dynamic_face_property_t<typename Out_mesh::Face_index>(), mesh);
-  CGAL::copy_face_graph(mesh, out,
-                        CGAL::parameters::vertex_point_map(vpm).face_to_face_output_iterator(
-                            boost::make_function_output_iterator([&](const auto& pair) { put(face_of, pair.first, pair.second); })));
-  auto color = out.template add_property_map<typename Out_mesh::Face_index, CGAL::IO::Color>(
-                      "f:color", CGAL::IO::Color(180, 180, 180)).first;
+  internal::Labelled_mesh<GeomTraits> labelled(mesh, vpm, symmetries);
+  Out_mesh& out = labelled.mesh;
+  auto color = out.template add_property_map<typename Out_mesh::Face_index, CGAL::IO::Color>("f:color").first;
   auto index = out.template add_property_map<typename Out_mesh::Face_index, std::int32_t>("f:symmetry", -1).first;
-  std::vector<char> in_region(num_faces(out), 0);
-
-  typedef CGAL::AABB_face_graph_triangle_primitive<Out_mesh> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive> > Tree;
-  const Tree tree(faces(out).first, faces(out).second, out);
-  auto centroid = [&](typename Out_mesh::Face_index f) {
-    const auto h = out.halfedge(f);
-    return CGAL::centroid(out.point(out.source(h)), out.point(out.target(h)), out.point(out.target(out.next(h))));
-  };
-  // regions first (the first symmetry that holds a face colours it), then images
-  for(std::size_t k = 0; k < symmetries.size(); ++k)
-    for(const FaceDescriptor& f : symmetries[k].region()) {
-      const auto g = get(face_of, f);
-      if(in_region[g])
-        continue;
-      in_region[g] = 1;
-      put(color, g, internal::region_color(k, false));
-      put(index, g, static_cast<std::int32_t>(k));
-    }
-  for(std::size_t k = 0; k < symmetries.size(); ++k) {
-    const typename GeomTraits::Aff_transformation_3 A = symmetries[k].transformation();
-    for(const FaceDescriptor& f : symmetries[k].region()) {
-      const auto g = tree.closest_point_and_primitive(A.transform(centroid(get(face_of, f)))).second;
-      if(in_region[g] || get(index, g) >= 0)
-        continue;
-      put(color, g, internal::region_color(k, true));
-      put(index, g, static_cast<std::int32_t>(k));
-    }
+  for(typename Out_mesh::Face_index f : faces(out)) {
+    put(color, f, labelled.labels.color(f));
+    put(index, f, labelled.labels.symmetry[f]);
   }
   CGAL::IO::set_binary_mode(os); // (a stream's mode, not use_binary_mode, decides)
   return CGAL::IO::write_PLY(os, out);
@@ -182,51 +115,25 @@ bool write_regions_PLY(std::ostream& os, const PointRange& points,
   typedef typename GeomTraits::Vector_3 Vector_3;
   typedef CGAL::Point_set_3<Point_3, Vector_3> Out_set;
   typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> Helper;
-  const auto point_map = Helper::get_const_point_map(points, np);
   const auto normal_map = Helper::get_normal_map(points, np);
+  const internal::Labelled_points<GeomTraits> labelled(points, Helper::get_const_point_map(points, np), symmetries);
   Out_set out(true);
+  std::size_t i = 0;
   for(const auto& x : points) {
-    const auto& p = get(point_map, x);
     const auto& n = get(normal_map, x);
-    out.insert(Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())),
-               Vector_3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())));
+    out.insert(labelled.points[i++], Vector_3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())));
   }
   auto red = out.template add_property_map<unsigned char>("red", 180).first;
   auto green = out.template add_property_map<unsigned char>("green", 180).first;
   auto blue = out.template add_property_map<unsigned char>("blue", 180).first;
   auto index = out.template add_property_map<std::int32_t>("symmetry", -1).first;
-  const std::vector<typename Out_set::Index> element(out.begin(), out.end());
-  // (an element of a region is its position in the range, or a Point_set_3::Index of it)
-  auto position = [&](const Index& e) { return static_cast<std::size_t>(e); };
-  std::vector<char> in_region(out.size(), 0);
-  auto paint = [&](std::size_t i, std::size_t k, bool light) {
-    const CGAL::IO::Color c = internal::region_color(k, light);
-    put(red, element[i], c.red());
-    put(green, element[i], c.green());
-    put(blue, element[i], c.blue());
-    put(index, element[i], static_cast<std::int32_t>(k));
-  };
-  for(std::size_t k = 0; k < symmetries.size(); ++k)
-    for(const Index& e : symmetries[k].region()) {
-      const std::size_t i = position(e);
-      if(!in_region[i]) {
-        in_region[i] = 1;
-        paint(i, k, false);
-      }
-    }
-  typedef CGAL::Search_traits_3<GeomTraits> Base_traits;
-  typedef CGAL::Search_traits_adapter<typename Out_set::Index, typename Out_set::Point_map, Base_traits> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  typename Search::Tree tree(out.begin(), out.end(), typename Search::Splitter(), Traits(out.point_map()));
-  for(std::size_t k = 0; k < symmetries.size(); ++k) {
-    const typename GeomTraits::Aff_transformation_3 A = symmetries[k].transformation();
-    for(const Index& e : symmetries[k].region()) {
-      const Search search(tree, A.transform(out.point(element[position(e)])), 1, 0, true,
-                          typename Search::Distance(out.point_map()));
-      const std::size_t i = static_cast<std::size_t>(search.begin()->first);
-      if(!in_region[i] && get(index, element[i]) < 0)
-        paint(i, k, true);
-    }
+  i = 0;
+  for(typename Out_set::Index e : out) {
+    const CGAL::IO::Color c = labelled.labels.color(i);
+    put(red, e, c.red());
+    put(green, e, c.green());
+    put(blue, e, c.blue());
+    put(index, e, labelled.labels.symmetry[i++]);
   }
   CGAL::IO::set_binary_mode(os); // (a stream's mode, not use_binary_mode, decides)
   return CGAL::IO::write_PLY(os, out);
