@@ -911,6 +911,30 @@ void expect_report_of(const std::string& svg, const std::vector<Symmetry>& symme
   EXPECT_EQ(count_svg(tree, "polyline"), 1u);
 }
 
+TEST(WriteReportSVG, PlanesCutTheBoxInConvexPolygonsInOrder)
+{
+  // a mirror plane is drawn as its cut with a box: a square across it, a
+  // hexagon through its centre normal to a diagonal, nothing where it only
+  // touches a corner (cut three times at one point, whose order around
+  // itself was undefined)
+  const Eigen::Vector3d lo(-1, -1, -1), hi(1, 1, 1), c(0, 0, 0);
+  auto convex_in_order = [](const std::vector<Eigen::Vector3d>& p, const Eigen::Vector3d& n) {
+    for(std::size_t i = 0; i < p.size(); ++i) {
+      const Eigen::Vector3d a = p[i], b = p[(i + 1) % p.size()], d = p[(i + 2) % p.size()];
+      if((b - a).cross(d - b).dot(n) <= 1e-12)
+        return false;
+    }
+    return true;
+  };
+  EXPECT_EQ(SD::internal::plane_in_box(c, Eigen::Vector3d::UnitZ(), lo, hi).size(), 4u);
+  const Eigen::Vector3d diagonal = Eigen::Vector3d(1, 1, 1).normalized();
+  const auto hexagon = SD::internal::plane_in_box(c, diagonal, lo, hi);
+  EXPECT_EQ(hexagon.size(), 6u);
+  EXPECT_TRUE(convex_in_order(hexagon, diagonal) || convex_in_order(hexagon, -diagonal));
+  EXPECT_TRUE(SD::internal::plane_in_box(lo, diagonal, lo, hi).empty());
+  EXPECT_TRUE(SD::internal::plane_in_box(hi, diagonal, lo, hi).empty());
+}
+
 TEST(WriteReportSVG, ThreeCopiesAsMeshAndAsPointSet)
 {
   // the stages on the three copies (a mesh, then its vertices with normals):

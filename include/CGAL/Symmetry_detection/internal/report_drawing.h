@@ -272,11 +272,22 @@ inline std::vector<Eigen::Vector3d> plane_in_box(const Eigen::Vector3d& p, const
   for(const Eigen::Vector3d& q : cut)
     c += q;
   c /= double(cut.size());
-  const Eigen::Vector3d e1 = (cut[0] - c).normalized(), e2 = n.cross(e1);
-  std::sort(cut.begin(), cut.end(), [&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
-    return std::atan2((x - c).dot(e2), (x - c).dot(e1)) < std::atan2((y - c).dot(e2), (y - c).dot(e1));
-  });
-  return cut;
+  // (a plane that only touches the box, at a corner or along an edge, cuts no polygon)
+  std::size_t far = 0;
+  for(std::size_t i = 1; i < cut.size(); ++i)
+    if((cut[i] - c).squaredNorm() > (cut[far] - c).squaredNorm())
+      far = i;
+  const Eigen::Vector3d e1 = cut[far] - c, e2 = n.cross(e1);
+  if(!(e2.squaredNorm() > 1e-24 * (hi - lo).squaredNorm() * (hi - lo).squaredNorm()))
+    return {};
+  std::vector<std::pair<double, std::size_t> > angle;
+  for(std::size_t i = 0; i < cut.size(); ++i)
+    angle.emplace_back(std::atan2((cut[i] - c).dot(e2), (cut[i] - c).dot(e1)), i);
+  std::sort(angle.begin(), angle.end());
+  std::vector<Eigen::Vector3d> polygon;
+  for(const auto& a : angle)
+    polygon.push_back(cut[a.second]);
+  return polygon;
 }
 
 // The segment of the line (point p, unit direction d; principal frame)
