@@ -290,9 +290,12 @@ void run(const Input& input, const InputNamedParameters& input_np, const Options
              progress, !options.svg.empty(), r.symmetries, r.stats);
   stop_if_interrupted();
   const auto orbits_start = std::chrono::steady_clock::now();
-  if(options.orbits)
-    SD::detect_orbits(r.symmetries, std::back_inserter(r.orbits), CGAL::parameters::random_seed(options.seed));
+  const std::function<bool(double)> not_interrupted = [](double) { return !interrupted; };
+  if(options.orbits) // (a signal cancels it: it writes no orbit, and the program ends below)
+    SD::detect_orbits(r.symmetries, std::back_inserter(r.orbits),
+                      CGAL::parameters::random_seed(options.seed).callback(not_interrupted));
   r.orbits_ms = ms_since(orbits_start);
+  stop_if_interrupted();
   // the point group, after the orbits (whose members index the detected
   // symmetries): its composed elements are appended to the symmetries
   // (a signal cancels it too: its search took seconds on CAD parts)
@@ -300,7 +303,7 @@ void run(const Input& input, const InputNamedParameters& input_np, const Options
   if(options.group)
     r.group = SD::find_symmetry_group<CGAL::Parallel_if_available_tag>(
         input, r.symmetries, r.stats,
-        input_np.random_seed(options.seed).callback(std::function<bool(double)>([](double) { return !interrupted; })));
+        input_np.random_seed(options.seed).callback(not_interrupted));
   r.group_ms = ms_since(group_start);
   stop_if_interrupted();
   if(!options.quiet && isatty_stderr())
