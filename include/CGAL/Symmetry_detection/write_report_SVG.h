@@ -219,6 +219,86 @@ inline void panel_title(std::ostream& os, const Panel& panel, const std::string&
      << "</text>\n";
 }
 
+// Every k-th point of a point set, at most `most` (a picture of dots).
+inline void thin_points(Report_input& in, std::size_t most)
+{
+  if(!in.triangles.empty() || in.points.size() <= most)
+    return;
+  const std::size_t stride = (in.points.size() + most - 1) / most;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<CGAL::IO::Color> colors;
+  for(std::size_t i = 0; i < in.points.size(); i += stride) {
+    points.push_back(in.points[i]);
+    colors.push_back(in.colors[i]);
+  }
+  in.points.swap(points);
+  in.colors.swap(colors);
+}
+
+// The report's layout: three panels in each of two rows, the legend below
+// in three columns.
+struct Report_layout
+{
+  static constexpr double S = 360, gap = 20, W = 3 * S + 4 * gap, row1 = 70, row2 = row1 + S + 50,
+                          legend = row2 + S + 30;
+  Panel views[3], omega, u, curve;
+  double height;
+
+  Report_layout(double reach, double omega_reach, double u_reach, std::size_t symmetries)
+      : views{{gap, row1, S, reach}, {2 * gap + S, row1, S, reach}, {3 * gap + 2 * S, row1, S, reach}},
+        omega{gap, row2, S, omega_reach}, u{2 * gap + S, row2, S, u_reach}, curve{3 * gap + 2 * S, row2, S, 1.},
+        height(legend + 20 * double((symmetries + 2) / 3) + 20)
+  {}
+  double legend_x(std::size_t k) const { return gap + double(k % 3) * (S + gap); }
+  double legend_y(std::size_t k) const { return legend + 20 * double(k / 3); }
+};
+
+// The SVG element, the title and the clip paths of the views.
+inline void write_header(std::ostream& os, const Report_layout& L, const std::string& title,
+                         const std::string& subtitle)
+{
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
+     << svg_number(L.W) << "\" height=\"" << svg_number(L.height) << "\" viewBox=\"0 0 " << svg_number(L.W) << " "
+     << svg_number(L.height) << "\" font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" "
+     << "fill=\"white\"/>\n<text x=\"" << svg_number(L.gap) << "\" y=\"28\" font-size=\"17\">" << svg_text(title)
+     << "</text>\n<text x=\"" << svg_number(L.gap) << "\" y=\"48\" fill=\"#555\">" << svg_text(subtitle)
+     << "</text>\n";
+  os << "<defs>";
+  for(int k = 0; k < 3; ++k)
+    os << "<clipPath id=\"view-" << k << "\"><rect x=\"" << svg_number(L.views[k].x) << "\" y=\""
+       << svg_number(L.views[k].y) << "\" width=\"" << svg_number(L.S) << "\" height=\"" << svg_number(L.S)
+       << "\"/></clipPath>";
+  os << "</defs>\n";
+}
+
+// Symmetry k's group: its plane, axis or vector in each view, its votes in
+// both voting panels, its line of the legend.
+template <class Symmetry>
+void write_symmetry(std::ostream& os, std::size_t k, const Symmetry& s, const Overlay& overlay,
+                    const Transformation_cloud& cloud, const std::vector<std::size_t>& shown,
+                    const std::vector<int>& symmetry_of, const Projection_2& omega, const Projection_2& u,
+                    const Report_layout& L)
+{
+  const std::string color = svg_color(region_color(k, false));
+  os << "<g class=\"symmetry\" id=\"symmetry-" << k << "\" fill=\"" << color << "\" stroke=\"" << color << "\">\n";
+  for(int v = 0; v < 3; ++v) {
+    os << "<g clip-path=\"url(#view-" << v << ")\">\n";
+    draw_overlay(os, overlay, L.views[v], v);
+    os << "</g>\n";
+  }
+  os << "<g stroke=\"none\">\n";
+  for(std::size_t i = 0; i < shown.size(); ++i)
+    if(symmetry_of[i] == static_cast<int>(k)) {
+      draw_vote(os, cloud, shown[i], 0, omega, L.omega, false);
+      draw_vote(os, cloud, shown[i], 1, u, L.u, false);
+    }
+  const double x = L.legend_x(k), y = L.legend_y(k);
+  os << "<rect x=\"" << svg_number(x) << "\" y=\"" << svg_number(y - 11) << "\" width=\"12\" height=\"12\"/>\n"
+     << "<text x=\"" << svg_number(x + 18) << "\" y=\"" << svg_number(y) << "\" fill=\"#222\">" << k << " "
+     << to_string(s.kind()) << ", " << svg_number(100 * s.area_ratio()) << "% of the area, "
+     << (s.is_composed() ? std::string("composed") : std::to_string(s.votes()) + " votes") << "</text>\n</g>\n</g>\n";
+}
+
 // The report: the views of the input, the two voting panels, the cluster
 // curve; then one group per symmetry (fill and stroke its colour) with what
 // it shows in each view, its votes and its line of the legend.
@@ -233,76 +313,33 @@ bool write_report(std::ostream& os, Report_input in, const std::vector<Symmetry>
   std::vector<Overlay> overlays;
   for(std::size_t k = 0; k < symmetries.size(); ++k)
     overlays.push_back(overlay_of(symmetries[k], in.region_points[k], in.image_points[k], frame));
-  const std::size_t elements = in.triangles.empty() ? in.points.size() : in.triangles.size();
+  const std::string subtitle = std::to_string(in.triangles.empty() ? in.points.size() : in.triangles.size()) +
+                               (in.triangles.empty() ? " points" : " faces") + ", " +
+                               std::to_string(cloud.transformations.size()) + " votes, " +
+                               std::to_string(clusters.size()) + " modes; regions in their colour, their images lighter";
   decimate(in, 8000);
-  if(in.triangles.empty() && in.points.size() > 8000) { // every k-th point
-    const std::size_t stride = (in.points.size() + 7999) / 8000;
-    std::vector<Eigen::Vector3d> points;
-    std::vector<CGAL::IO::Color> colors;
-    for(std::size_t i = 0; i < in.points.size(); i += stride) {
-      points.push_back(in.points[i]);
-      colors.push_back(in.colors[i]);
-    }
-    in.points.swap(points);
-    in.colors.swap(colors);
-  }
+  thin_points(in, 8000);
   std::vector<std::size_t> shown;
   std::vector<int> symmetry_of;
   shown_votes(cloud, clusters, symmetries, 8000, 500, shown, symmetry_of);
   const Projection_2 omega = vote_projection(cloud, shown, 0), u = vote_projection(cloud, shown, 1);
+  const Report_layout L(frame.reach, omega.reach, u.reach, symmetries.size());
 
-  const double S = 360, gap = 20, W = 3 * S + 4 * gap, row1 = 70, row2 = row1 + S + 50, legend = row2 + S + 30;
-  const std::size_t rows = (symmetries.size() + 2) / 3;
-  const double H = legend + 20 * double(rows) + 20;
-  Panel views[3] = {{gap, row1, S, frame.reach}, {2 * gap + S, row1, S, frame.reach}, {3 * gap + 2 * S, row1, S, frame.reach}};
-  const Panel omega_panel{gap, row2, S, omega.reach}, u_panel{2 * gap + S, row2, S, u.reach},
-      curve_panel{3 * gap + 2 * S, row2, S, 1.};
-  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
-     << svg_number(W) << "\" height=\"" << svg_number(H) << "\" viewBox=\"0 0 " << svg_number(W) << " "
-     << svg_number(H) << "\" font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" "
-     << "fill=\"white\"/>\n<text x=\"" << svg_number(gap) << "\" y=\"28\" font-size=\"17\">" << svg_text(input_name)
-     << ": " << symmetries.size() << " symmetries</text>\n<text x=\"" << svg_number(gap) << "\" y=\"48\" fill=\"#555\">"
-     << elements << (in.triangles.empty() ? " points" : " faces") << ", " << cloud.transformations.size()
-     << " votes, " << clusters.size() << " modes; regions in their colour, their images lighter</text>\n";
-  os << "<defs>";
-  for(int k = 0; k < 3; ++k)
-    os << "<clipPath id=\"view-" << k << "\"><rect x=\"" << svg_number(views[k].x) << "\" y=\""
-       << svg_number(views[k].y) << "\" width=\"" << svg_number(S) << "\" height=\"" << svg_number(S)
-       << "\"/></clipPath>";
-  os << "</defs>\n";
+  write_header(os, L, input_name + ": " + std::to_string(symmetries.size()) + " symmetries", subtitle);
   const char* view_names[3] = {"along the least principal axis", "along the middle principal axis",
                                "along the greatest principal axis"};
   for(int k = 0; k < 3; ++k) {
-    panel_title(os, views[k], view_names[k]);
-    draw_view(os, in, frame, views[k], k);
+    panel_title(os, L.views[k], view_names[k]);
+    draw_view(os, in, frame, L.views[k], k);
   }
-  panel_title(os, omega_panel, "votes: rotation part \xCF\x89 (principal plane)");
-  draw_vote_panel(os, cloud, shown, symmetry_of, 0, omega, omega_panel);
-  panel_title(os, u_panel, "votes: translation part u (principal plane)");
-  draw_vote_panel(os, cloud, shown, symmetry_of, 1, u, u_panel);
-  panel_title(os, curve_panel, "cluster sizes (votes / most voted)");
-  draw_cluster_curve(os, clusters, curve_panel);
-  for(std::size_t k = 0; k < symmetries.size(); ++k) {
-    const std::string color = svg_color(region_color(k, false));
-    os << "<g class=\"symmetry\" id=\"symmetry-" << k << "\" fill=\"" << color << "\" stroke=\"" << color << "\">\n";
-    for(int v = 0; v < 3; ++v) {
-      os << "<g clip-path=\"url(#view-" << v << ")\">\n";
-      draw_overlay(os, overlays[k], views[v], v);
-      os << "</g>\n";
-    }
-    os << "<g stroke=\"none\">\n";
-    for(std::size_t i = 0; i < shown.size(); ++i)
-      if(symmetry_of[i] == static_cast<int>(k)) {
-        draw_vote(os, cloud, shown[i], 0, omega, omega_panel, false);
-        draw_vote(os, cloud, shown[i], 1, u, u_panel, false);
-      }
-    const Symmetry& s = symmetries[k];
-    const double x = gap + double(k % 3) * (S + gap), y = legend + 20 * double(k / 3);
-    os << "<rect x=\"" << svg_number(x) << "\" y=\"" << svg_number(y - 11) << "\" width=\"12\" height=\"12\"/>\n"
-       << "<text x=\"" << svg_number(x + 18) << "\" y=\"" << svg_number(y) << "\" fill=\"#222\">" << k << " "
-       << to_string(s.kind()) << ", " << svg_number(100 * s.area_ratio()) << "% of the area, "
-       << (s.is_composed() ? std::string("composed") : std::to_string(s.votes()) + " votes") << "</text>\n</g>\n</g>\n";
-  }
+  panel_title(os, L.omega, "votes: rotation part \xCF\x89 (principal plane)");
+  draw_vote_panel(os, cloud, shown, symmetry_of, 0, omega, L.omega);
+  panel_title(os, L.u, "votes: translation part u (principal plane)");
+  draw_vote_panel(os, cloud, shown, symmetry_of, 1, u, L.u);
+  panel_title(os, L.curve, "cluster sizes (votes / most voted)");
+  draw_cluster_curve(os, clusters, L.curve);
+  for(std::size_t k = 0; k < symmetries.size(); ++k)
+    write_symmetry(os, k, symmetries[k], overlays[k], cloud, shown, symmetry_of, omega, u, L);
   os << "</svg>\n";
   return bool(os);
 }
