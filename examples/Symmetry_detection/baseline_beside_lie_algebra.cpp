@@ -1,16 +1,16 @@
 // The paper's comparison, through one entry point: the Lie-algebra space
-// (Sim3_log_map, Adjoint_invariant_metric) beside the R^7 baseline of Mitra
-// et al. 2006 (Euler angles and translation, Weighted_euclidean_metric), with
-// the votes in the input's own coordinates so that the invariance comes from
-// the space and the metric alone. Each runs on the input as given and moved
-// 50 times its size away and turned. The metric is invariant under rigid
-// motions as its regulariser epsilon goes to 0: with the package's epsilon
-// (0.02, chosen for normalised coordinates) and with the paper's (1e-6).
-// On pinion.off all find its 31 symmetries as given; moved, the R^7
-// baseline finds none, and so does the Lie-algebra clustering lose most
-// (8 and 2): the metric is invariant, but not the seeding of the mean shift,
-// whose grid is over features measured from the origin. The default,
-// normalised votes, makes every space invariant.
+// (Sim3_log_map, Adjoint_invariant_metric with the paper's epsilon, 1e-6)
+// beside the R^7 baseline of Mitra et al. 2006 (Euler angles and
+// translation, Weighted_euclidean_metric), with the votes in the input's own
+// coordinates so that the invariance comes from the space and the metric
+// alone. Each runs on the input as given and moved 50 times its size away
+// and turned. For rigid motions (the paper's setting) the Lie-algebra space
+// finds the same symmetries in both placements and the R^7 baseline does
+// not. With similarities it does not either: the log-vector of a similarity
+// of log-scale s, seen from a frame moved by t, changes its translation part
+// by -s t, which the metric, invariant for rigid motions only, does not
+// absorb (the mean distance between votes, and with it the kernel size,
+// grows). The default, normalised votes, makes every space invariant.
 //
 //   baseline_beside_lie_algebra [mesh.off]   (default: CGAL's data set, meshes/pinion.off)
 
@@ -68,16 +68,14 @@ int main(int argc, char** argv)
   CGAL::Polygon_mesh_processing::transform(K::Aff_transformation_3(c, -s, 0, 50 * size, s, c, 0, 0, 0, 0, 1, 0), moved);
 
   const auto lie_algebra = SD::parameters::lie_algebra_map(SD::Sim3_log_map<>(),
-                               SD::parameters::metric(SD::Adjoint_invariant_metric<>(1, 1, 1, 0.02)));
-  const auto paper_epsilon = SD::parameters::lie_algebra_map(SD::Sim3_log_map<>(),
-                                 SD::parameters::metric(SD::Adjoint_invariant_metric<>(1, 1, 1, 1e-6)));
+                               SD::parameters::metric(SD::Adjoint_invariant_metric<>(1, 1, 1, 1e-6)));
   const auto baseline = SD::parameters::lie_algebra_map(SD::Euler_angle_map<>(),
                             SD::parameters::metric(SD::Weighted_euclidean_metric<>()));
-  detect(mesh, "Lie algebra, epsilon 0.02, as given", lie_algebra);
-  detect(moved, "Lie algebra, epsilon 0.02, moved   ", lie_algebra);
-  detect(mesh, "Lie algebra, epsilon 1e-6, as given", paper_epsilon);
-  detect(moved, "Lie algebra, epsilon 1e-6, moved   ", paper_epsilon);
-  detect(mesh, "R^7,                       as given", baseline);
-  detect(moved, "R^7,                       moved   ", baseline);
+  detect(mesh, "Lie algebra, rigid motions,  as given", SD::parameters::rigid_only(true, lie_algebra));
+  detect(moved, "Lie algebra, rigid motions,  moved   ", SD::parameters::rigid_only(true, lie_algebra));
+  detect(mesh, "R^7,         rigid motions,  as given", SD::parameters::rigid_only(true, baseline));
+  detect(moved, "R^7,         rigid motions,  moved   ", SD::parameters::rigid_only(true, baseline));
+  detect(mesh, "Lie algebra, similarities,   as given", lie_algebra);
+  detect(moved, "Lie algebra, similarities,   moved   ", lie_algebra);
   return 0;
 }

@@ -194,13 +194,13 @@ inline long long grid_coordinate(double x, double cell)
 
 // Seeds from the most populated cells of a grid of size `cell` over
 // rotation-invariant features of the votes (angle, translation along the
-// axis, distance of the axis, |log-scale|; for small rotations the length of
-// the translation), so that moving the input keeps the seeds. A cell of c
-// votes gives min(8, max(1, c / 8)) of them (strided in vote order), most
-// populated cells first, until `count`.
+// axis, distance of the axis from `center`, |log-scale|; for small rotations
+// the length of the translation), so that moving the input keeps the seeds.
+// A cell of c votes gives min(8, max(1, c / 8)) of them (strided in vote
+// order), most populated cells first, until `count`.
 template <class Logs, class Metric>
 std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::size_t>& ids, const Metric& metric,
-                                       double cell, std::size_t count)
+                                       const Eigen::Vector3d& center, double cell, std::size_t count)
 {
   typedef std::array<long long, 4> Key;
   std::vector<std::pair<Key, std::size_t> > binned; // sorted: each cell's votes contiguous, in vote order
@@ -209,7 +209,10 @@ std::vector<std::size_t> densest_cells(const Logs& logs, const std::vector<std::
   auto bin = [cell](double x) { return grid_coordinate(x, cell); };
   for(std::size_t id : ids) {
     const auto& l = logs[id];
-    const Eigen::Vector3d omega = l.template head<3>(), u = l.template segment<3>(3);
+    const Eigen::Vector3d omega = l.template head<3>();
+    Eigen::Vector3d u = l.template segment<3>(3);
+    if(!center.isZero(0.)) // u about the center: the generator conjugated by the translation to it
+      u += l[6] * center + omega.cross(center);
     const double n = omega.norm(), s = std::abs(l[6]);
     Key key;
     if(a * n < cell) {
@@ -550,11 +553,11 @@ private:
 template <class ConcurrencyTag, class Metric>
 std::vector<std::size_t> climb_seeds(const std::vector<Eigen::Matrix<double, 7, 1> >& logs,
                                      const std::vector<std::size_t>& climb_ids, const Metric& metric,
-                                     const Kernel_shift<Metric>& shift, double sigma, std::size_t n_seeds,
-                                     Progress& progress)
+                                     const Eigen::Vector3d& center, const Kernel_shift<Metric>& shift, double sigma,
+                                     std::size_t n_seeds, Progress& progress)
 {
   typedef Eigen::Matrix<double, 7, 1> Log;
-  std::vector<std::size_t> seeds = densest_cells(logs, climb_ids, metric, 2. * sigma, n_seeds);
+  std::vector<std::size_t> seeds = densest_cells(logs, climb_ids, metric, center, 2. * sigma, n_seeds);
   const std::vector<std::size_t> dense = densest_votes<ConcurrencyTag>(
       logs, climb_ids, metric, sigma * sigma, 5 * n_seeds, (std::max<std::size_t>)(1, n_seeds / 8),
       [&](const Log& x) { return shift.density(x); }, progress);
@@ -605,11 +608,13 @@ std::vector<Cluster> merged_modes(const std::vector<Eigen::Matrix<double, 7, 1> 
 }
 
 // The modes of the votes `ids` (all of one orientation, direct or
-// mirrored), their members in vote order; none once cancelled.
+// mirrored), their members in vote order; none once cancelled. The seeding
+// measures axes from `center` (Transformation_cloud::center).
 template <class ConcurrencyTag, class Metric>
 std::vector<Cluster> mean_shift_pass(const std::vector<Eigen::Matrix<double, 7, 1> >& logs,
                                      const std::vector<std::size_t>& ids, bool mirrored, const Metric& metric,
-                                     double sigma, std::size_t n_seeds, Progress& progress)
+                                     const Eigen::Vector3d& center, double sigma, std::size_t n_seeds,
+                                     Progress& progress)
 {
   typedef Eigen::Matrix<double, 7, 1> Log;
   // the modes are climbed on an evenly strided subset of at most 100,000
@@ -622,7 +627,7 @@ std::vector<Cluster> mean_shift_pass(const std::vector<Eigen::Matrix<double, 7, 
   const Vote_index index(logs, climb_ids, metric.alpha(), metric.gamma(), ball_cap);
   const Kernel_shift<Metric> shift(logs, index, metric, sigma);
   const std::vector<std::size_t> seeds =
-      climb_seeds<ConcurrencyTag>(logs, climb_ids, metric, shift, sigma, n_seeds, progress);
+      climb_seeds<ConcurrencyTag>(logs, climb_ids, metric, center, shift, sigma, n_seeds, progress);
   std::vector<Log> modes(seeds.size());
   for(std::size_t s = 0; s < seeds.size(); ++s)
     modes[s] = logs[seeds[s]];
@@ -669,7 +674,8 @@ std::vector<Cluster> mean_shift_modes(const Transformation_cloud& cloud, const s
         ids.push_back(k);
     if(ids.empty())
       continue;
-    std::vector<Cluster> pass = mean_shift_pass<ConcurrencyTag>(logs, ids, mirrored, metric, sigma, n_seeds, progress);
+    std::vector<Cluster> pass =
+        mean_shift_pass<ConcurrencyTag>(logs, ids, mirrored, metric, cloud.center, sigma, n_seeds, progress);
     if(progress.cancelled())
       return std::vector<Cluster>();
     std::move(pass.begin(), pass.end(), std::back_inserter(clusters));
@@ -711,7 +717,8 @@ The kernel is a Gaussian of the metric's (squared) distance,
 pairs of votes (the paper's automatic calibration, in \f$ [0.01, 0.1] \f$).
 Seeds are taken from the most populated cells of a grid of size
 \f$ 2\sigma \f$ over rotation-invariant features of the votes (angle,
-translation along the axis, distance of the axis, log-scale; the length of
+translation along the axis, distance of the axis from the samples' centroid
+(`Transformation_cloud::center`), log-scale; the length of
 small rotations' translation), so that a small cluster among many noisy votes
 is not missed and moving the input keeps the seeds; further seeds are the
 `number_of_seeds` / 8 votes of highest kernel density among

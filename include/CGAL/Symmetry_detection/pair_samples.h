@@ -65,6 +65,11 @@ struct Transformation_cloud
   /// maps input coordinates to those of the votes: \f$ x \mapsto (x - c) / \mathrm{scale} \f$
   /// (the samples' centroid and the input's scale), or the identity with `parameters::normalize_input(false)`
   Eigen::Matrix4d normalization = Eigen::Matrix4d::Identity();
+  /// the samples' centroid in the votes' coordinates: the origin with
+  /// normalised votes, the centroid itself with `parameters::normalize_input(false)`.
+  /// The mean shift's seeding measures the distance of a vote's rotation axis
+  /// from it, so that the seeds move with the input in either coordinates.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
   /// the reflection used for the mirrored copy, in input coordinates: through
   /// the centroid, normal to the least principal axis of the surface (so it
   /// moves with the input); it is its own inverse
@@ -574,6 +579,8 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   Transformation_cloud cloud;
   if(Pluggable::normalize_input(np))
     cloud.normalization = internal::sample_frame(samples);
+  else
+    cloud.center = samples.centroid;
   cloud.mirror = internal::shape_mirror(samples);
   if(samples.samples.size() < 2)
     return cloud;
