@@ -102,12 +102,7 @@ if(SYMMETRY_DETECTION_BUILD_TESTS)
   add_subdirectory(test/Symmetry_detection)
 endif()
 if(SYMMETRY_DETECTION_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_subdirectory(benchmark/Symmetry_detection)
-  else()
-    message(STATUS "Google Benchmark not found: benchmarks are not built")
-  endif()
+  add_subdirectory(benchmark/Symmetry_detection)
 endif()
 
 # ---- documentation: `cmake --build build --target doc` --------------------
@@ -133,10 +128,13 @@ if(SYMMETRY_DETECTION_SANITIZE AND SYMMETRY_DETECTION_BUILD_TESTS AND SYMMETRY_D
 endif()
 
 # ---- what scripts/test.sh (CI) builds: the programs the tests run, and the
-# examples; not the benchmarks, which no test runs (scripts/build.sh builds
-# them too)
+# examples, and reproduce_paper (its quick run is a test); not the other
+# benchmarks, which no test runs (scripts/build.sh builds them too)
 if(SYMMETRY_DETECTION_BUILD_TESTS AND SYMMETRY_DETECTION_BUILD_EXAMPLES)
   add_custom_target(test_programs)
   add_dependencies(test_programs test_lie_algebra test_detection test_symmetries test_orbits fuzz_replay
                    detect_symmetries ${SD_EXAMPLES})
+  if(TARGET reproduce_paper)
+    add_dependencies(test_programs reproduce_paper)
+  endif()
 endif()

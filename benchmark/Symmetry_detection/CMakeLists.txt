@@ -5,9 +5,15 @@ function(sd_benchmark name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/test/Symmetry_detection)
 endfunction()
 
-add_executable(benchmark_core benchmark_core.cpp)
-sd_program(benchmark_core)
-target_link_libraries(benchmark_core PRIVATE benchmark::benchmark)
+# the core's micro-benchmarks (Google Benchmark)
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(benchmark_core benchmark_core.cpp)
+  sd_program(benchmark_core)
+  target_link_libraries(benchmark_core PRIVATE benchmark::benchmark)
+else()
+  message(STATUS "Google Benchmark not found: benchmark_core is not built")
+endif()
 
 sd_benchmark(benchmark_stages)
 
@@ -31,3 +37,14 @@ sd_benchmark(benchmark_cancellation)
 
 # the hardest inputs: continua of symmetries, near-symmetries, nothing to find
 sd_benchmark(benchmark_worst_cases)
+
+# the paper's experiments beside the R^7 baseline: Markdown tables and SVG
+# plots (doc/Symmetry_detection/reproduction/ is its full run); CTest runs
+# its small configuration
+sd_benchmark(reproduce_paper)
+if(SYMMETRY_DETECTION_BUILD_TESTS)
+  add_test(NAME reproduce_paper_quick
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:reproduce_paper>
+                   -DWORK=${CMAKE_BINARY_DIR}/reproduction_quick -P ${CMAKE_SOURCE_DIR}/cmake/test_reproduce_paper.cmake)
+  set_tests_properties(reproduce_paper_quick PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${CGAL_DATA_DIR}")
+endif()
