@@ -42,6 +42,7 @@ struct Configuration
   std::vector<double> kernel_ratios = {0.0025, 0.005, 0.01, 0.02, 0.04, 0.08, 0.16};
   std::vector<std::size_t> sample_counts = {100, 250, 500, 2000};
   std::vector<double> noise_levels = {0, 0.25, 0.5, 1, 2};
+  std::vector<int> noise_scenes = {0, 1, 2, 3}; // the copies, the ring, the mirror pair, the gear
 
   void make_quick()
   {
@@ -54,6 +55,7 @@ struct Configuration
     kernel_ratios = {0.01, 0.04};
     sample_counts = {100, 500};
     noise_levels = {0.5};
+    noise_scenes = {0, 3};
   }
 };
 
@@ -112,7 +114,7 @@ std::string sampling_section(const Configuration& c, std::vector<std::string>&)
 std::string noise_section(const Configuration& c, std::vector<std::string>& files)
 {
   files.push_back(path(c, "fig13_noise.svg"));
-  return R::noise_figure(c.noise_levels, files.back()) + "\n![Fig. 13](fig13_noise.svg)\n";
+  return R::noise_figure(c.noise_levels, c.noise_scenes, files.back()) + "\n![Fig. 13](fig13_noise.svg)\n";
 }
 
 const Section sections[] = {

@@ -33,8 +33,11 @@ inline double noisy_recall(const sd_test::Scene& scene, std::size_t neighbors)
   return sd_test::score(matrices, scene).recall();
 }
 
-// Fig. 13 at the noise levels given (mean edge lengths); writes the plot to `svg`.
-inline std::string noise_figure(const std::vector<double>& levels, const std::string& svg)
+// Fig. 13 at the noise levels given (mean edge lengths), on the scenes
+// given (0 to 3: the copies, the ring, the mirror pair, the gear); writes
+// the plot to `svg`.
+inline std::string noise_figure(const std::vector<double>& levels, const std::vector<int>& scene_indices,
+                                const std::string& svg)
 {
   const std::pair<std::string, sd_test::Scene> scenes[] = {
       {"3 copies", sd_test::copies_scene(sd_test::blob(41), sd_test::random_placements(42, 3))},
@@ -48,7 +51,7 @@ inline std::string noise_figure(const std::vector<double>& levels, const std::st
   for(double level : levels)
     header.push_back("noise " + number(level));
   Table table(header);
-  for(int s = 0; s < 4; ++s)
+  for(int s : scene_indices)
     for(int n = 0; n < 2; ++n) {
       Series series{scenes[s].first + (n ? ", 96 points" : ", 32 points"), colors[s], {}, n ? "6,3" : "", false};
       std::vector<std::string> row = {scenes[s].first, std::to_string(neighborhoods[n]) + " points"};
