@@ -106,7 +106,7 @@ inline Assigned_votes assigned_votes(const Model& input, const std::vector<std::
   const double limit = 0.01 * (hi - lo).norm();
   const std::vector<std::size_t> part = part_of_samples(samples, parts);
   const std::vector<CGAL::Symmetry_detection::Transformation>& votes = cloud.transformations;
-  const std::size_t stride = at_most == 0 ? 1 : (std::max<std::size_t>)(1, (votes.size() + at_most - 1) / at_most);
+  const std::size_t stride = at_most == 0 || votes.size() <= at_most ? 1 : (votes.size() + at_most - 1) / at_most;
   const int n = static_cast<int>(truth.size());
   for(std::size_t v = 0; v < votes.size(); v += stride) {
     int best = -1;
