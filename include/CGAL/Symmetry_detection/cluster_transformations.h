@@ -138,14 +138,25 @@ struct Vote_index
     return count;
   }
 
+  // A `level` for near() that no query has set yet
+  static constexpr std::size_t unknown_level = (std::numeric_limits<std::size_t>::max)();
+
   // ids of the votes whose lower bound to x or -x is within radius^2, from
   // the finest level that holds at most `cap` of them; `weight` receives the
   // level's stride (each id stands for that many votes). The search starts
   // at `level` and leaves there the level used: a climb's next query is
   // near its last one, so it counts about `cap` votes, not the whole ball.
+  // From `unknown_level` it starts at the coarsest level, which holds at
+  // most `cap` votes, and refines while the finer one does too: the same
+  // level as a search up from the finest, whose first count would be the
+  // whole ball (the levels are nested, so their counts only fall), which on
+  // a continuum of near-symmetries is most of the votes, for each climb's
+  // first step and each density probe (CGAL's cylinder.off: 2,250 climbs
+  // and 10,000 probes).
   template <class Log>
   std::vector<std::size_t> near(const Log& x, double radius, double& weight, std::size_t& level) const
   {
+    const bool fresh = level >= levels.size();
     std::vector<std::size_t> ids, finer;
     auto collect = [&](std::size_t l, std::vector<std::size_t>& out) {
       out.clear();
@@ -158,7 +169,7 @@ struct Vote_index
     std::size_t count = collect(level, ids);
     while(count > cap) // the coarsest level holds at most cap votes
       count = collect(++level, ids);
-    while(level > 0 && 4 * count <= cap) {
+    while(level > 0 && (fresh || 4 * count <= cap)) {
       const std::size_t finer_count = collect(level - 1, finer);
       if(finer_count > cap)
         break;
@@ -422,7 +433,7 @@ void climb(std::vector<Log>& x, std::vector<double>& density, const Shift& shift
            Progress& progress)
 {
   const std::size_t n = x.size(), steps_per_round = 4;
-  std::vector<std::size_t> leader(n, n), active(n), level(n, 0);
+  std::vector<std::size_t> leader(n, n), active(n), level(n, Vote_index::unknown_level);
   std::vector<int> steps(n, 0), flat(n, 0);
   std::vector<char> converged(n, 0);
   std::vector<Log> densest(x);
@@ -515,7 +526,7 @@ public:
   double density(const Log& x) const
   {
     double density;
-    std::size_t level = 0;
+    std::size_t level = Vote_index::unknown_level;
     (*this)(x, density, level);
     return density;
   }
