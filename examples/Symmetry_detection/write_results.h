@@ -166,7 +166,8 @@ Json parameters_json(const R& r)
               {"orbits", r.orbits_asked}, {"group", r.group_asked}, {"global_area_ratio", D::global_area_ratio},
               {"umbilic_ratio", D::umbilic_ratio}, {"flatness_threshold", D::flatness_threshold},
               {"number_of_neighbors", stats.number_of_neighbors}, {"curvature_tolerance", D::curvature_tolerance},
-              {"alignment_tolerance", D::alignment_tolerance}, {"minimum_area_ratio", D::minimum_area_ratio},
+              {"alignment_tolerance", D::alignment_tolerance}, {"maximum_number_of_votes", D::maximum_number_of_votes},
+              {"minimum_area_ratio", D::minimum_area_ratio},
               {"input_scale", stats.scale}, {"noise_level", stats.noise_level}, {"tolerance", stats.tolerance},
               {"reference_reflection", json_of(stats.reference_reflection)}};
 }
@@ -253,7 +254,8 @@ std::string results_json(const R& r)
                                  {"bbox_diagonal", stats.bbox_diagonal}}.dump() + ",\n";
   text += "  \"parameters\": " + parameters_json(r).dump() + ",\n";
   text += "  \"statistics\": " + Json{{"samples", stats.samples}, {"corner_samples", stats.corner_samples},
-                                      {"pairs", stats.pairs}, {"transformations", stats.transformations},
+                                      {"pairs", stats.pairs}, {"pairs_thinned", stats.pairs_thinned},
+                                      {"transformations", stats.transformations},
                                       {"clusters", stats.clusters}, {"threads", r.threads}}.dump() + ",\n";
   text += "  \"timings_ms\": " + Json{{"sampling", stats.timings_ms[0]}, {"pairing", stats.timings_ms[1]},
                                       {"clustering", stats.timings_ms[2]}, {"orbits", r.orbits_ms}, {"group", r.group_ms},

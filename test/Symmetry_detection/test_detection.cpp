@@ -501,6 +501,65 @@ TEST(PairSamples, CovariantUnderSimilaritiesAndThreadCountIndependent)
   }
 }
 
+TEST(PairSamples, ThinsAContinuumToItsBudgetAsASeededSubsetForAnyThreadCountAndPlacement)
+{
+  // A torus: its rotations about the axis are a continuum, and samples of
+  // the same latitude agree in curvature (smooth and closed: no corner)
+  const Mesh torus = sd_test::torus(1., 0.4, 96, 48);
+  const auto samples = SD::sample_surface(torus, SDP::number_of_samples(800));
+  ASSERT_EQ(samples.corners, 0u);
+  const auto full = SD::pair_samples(samples);
+  ASSERT_EQ(full.pairs_thinned, 0u) << "the default budget holds them all";
+  ASSERT_EQ(full.aligned_fraction, 1.);
+  ASSERT_GT(full.transformations.size(), 20000u);
+  const std::size_t budget = full.transformations.size() / 4;
+  const auto thin = SD::pair_samples(samples, SDP::maximum_number_of_votes(budget));
+  // the pilot's foretelling is near the truth: about a quarter of the pairs
+  const double p = thin.aligned_fraction;
+  EXPECT_GT(p, 0.15);
+  EXPECT_LT(p, 0.4);
+  EXPECT_GT(thin.pairs_thinned, 0u);
+  EXPECT_EQ(thin.pairs_tested, full.pairs_tested);
+  EXPECT_EQ(thin.rejected_signature, full.rejected_signature);
+  EXPECT_EQ(thin.pairs_tested, thin.rejected_signature + thin.rejected_alignment + thin.pairs_thinned + thin.transformations.size());
+  // each pair (up to two votes) is kept with probability p
+  const double expected = p * double(full.transformations.size());
+  EXPECT_LE(std::abs(double(thin.transformations.size()) - expected), 5. * std::sqrt(2. * expected))
+      << thin.transformations.size() << " votes, " << expected << " expected";
+  // the kept votes are the full cloud's, in its order
+  std::size_t k = 0;
+  for(const SD::Transformation& t : thin.transformations) {
+    while(k < full.transformations.size() &&
+          (full.transformations[k].source != t.source || full.transformations[k].target != t.target ||
+           full.transformations[k].mirrored != t.mirrored || full.transformations[k].matrix != t.matrix))
+      ++k;
+    ASSERT_LT(k, full.transformations.size()) << "a thinned vote that the full cloud does not have";
+    ++k;
+  }
+  const auto parallel = SD::pair_samples<CGAL::Parallel_if_available_tag>(samples, SDP::maximum_number_of_votes(budget));
+  ASSERT_EQ(parallel.transformations.size(), thin.transformations.size());
+  for(std::size_t v = 0; v < thin.transformations.size(); ++v)
+    ASSERT_EQ(parallel.transformations[v].matrix, thin.transformations[v].matrix);
+  // the same pairs on the moved, rotated and scaled torus
+  sd_test::Random rnd(35);
+  const Eigen::Matrix4d F = sd_test::similarity(3.7, rnd.rotation(), rnd.in_ball(50.));
+  const auto moved = SD::pair_samples(SD::sample_surface(sd_test::transformed(torus, F), SDP::number_of_samples(800)),
+                                      SDP::maximum_number_of_votes(budget));
+  ASSERT_EQ(moved.transformations.size(), thin.transformations.size());
+  for(std::size_t v = 0; v < thin.transformations.size(); ++v) {
+    ASSERT_EQ(moved.transformations[v].source, thin.transformations[v].source);
+    ASSERT_EQ(moved.transformations[v].target, thin.transformations[v].target);
+  }
+  // another seed draws other pairs
+  const auto reseeded = SD::pair_samples(samples, SDP::maximum_number_of_votes(budget, SDP::random_seed(1)));
+  EXPECT_GT(reseeded.pairs_thinned, 0u);
+  EXPECT_FALSE(reseeded.transformations.size() == thin.transformations.size() &&
+               std::equal(reseeded.transformations.begin(), reseeded.transformations.end(), thin.transformations.begin(),
+                          [](const SD::Transformation& a, const SD::Transformation& b) { return a.matrix == b.matrix; }));
+  sd_test::expect_precondition([&] { SD::pair_samples(samples, SDP::maximum_number_of_votes(0)); },
+                               "pair_samples: maximum_number_of_votes must be positive");
+}
+
 // A long or flat set has more cells along its long axes than a cube of its
 // volume: the cell size grows until the grid has at most 2^21 cells (a
 // fuzzed sliver asked for 10^16), and it stays exact.

@@ -21,6 +21,8 @@ struct Detection_statistics
   std::size_t samples = 0;         ///< samples kept after pruning, corner samples included
   std::size_t corner_samples = 0;  ///< samples at corners of sharp edges (`Sample_set::corners`)
   std::size_t pairs = 0;           ///< frame alignments tried
+  /// of those, the alignments left untried by `parameters::maximum_number_of_votes` (`Transformation_cloud::pairs_thinned`)
+  std::size_t pairs_thinned = 0;
   std::size_t transformations = 0; ///< votes in the cloud
   std::size_t clusters = 0;        ///< modes found by mean shift
   double kernel_size = 0;          ///< mean-shift \f$ \sigma \f$ (normalised units)

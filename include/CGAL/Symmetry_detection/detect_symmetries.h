@@ -65,6 +65,7 @@ Detection_statistics detect_symmetries(Sampler sample, SurfaceMaker make_surface
   auto t2 = Clock::now();
   stats.timings_ms[1] = ms(t1, t2);
   stats.pairs = cloud.pairs_tested;
+  stats.pairs_thinned = cloud.pairs_thinned;
   stats.reference_reflection = cloud.mirror;
   stats.normalization = cloud.normalization;
   stats.transformations = cloud.transformations.size();

@@ -72,6 +72,7 @@ Detection_statistics statistics_before_extraction(const Sample_set& samples, con
   stats.number_of_neighbors = samples.noise.number_of_neighbors;
   stats.noise_sets_tolerance = parameters.noise_sets_tolerance(samples);
   stats.pairs = cloud.pairs_tested;
+  stats.pairs_thinned = cloud.pairs_thinned;
   stats.reference_reflection = cloud.mirror;
   stats.normalization = cloud.normalization;
   stats.transformations = cloud.transformations.size();

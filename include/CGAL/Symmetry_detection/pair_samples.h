@@ -77,6 +77,12 @@ struct Transformation_cloud
   std::size_t pairs_tested = 0;         ///< frame alignments tried (both sign choices counted)
   std::size_t rejected_signature = 0;   ///< rejected because the curvatures differ
   std::size_t rejected_alignment = 0;   ///< rejected because the neighbouring patches do not align
+  /// alignments of surface pairs whose curvatures agree, left untried by `parameters::maximum_number_of_votes`
+  /// (both sign choices counted; counted in `pairs_tested`)
+  std::size_t pairs_thinned = 0;
+  /// the probability with which a surface pair whose curvatures agree was aligned: 1 unless
+  /// `parameters::maximum_number_of_votes` thinned the pairs
+  double aligned_fraction = 1.;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -260,7 +266,7 @@ inline std::vector<std::size_t> pairing_sources(std::size_t n, std::size_t corne
 // What the pairs of one source sample counted (see Transformation_cloud)
 struct Pairing_counts
 {
-  std::size_t tested = 0, signature = 0, alignment = 0;
+  std::size_t tested = 0, signature = 0, alignment = 0, thinned = 0;
 };
 
 // The votes of one source sample against every target, direct then mirrored
@@ -286,26 +292,33 @@ public:
       m_mirror_normalised(m_normalization * cloud.mirror * m_denormalization),
       m_votes_in_frame(cloud.normalization == m_normalization),
       m_to_votes(cloud.normalization * m_denormalization), m_from_votes(m_to_votes.inverse())
-  {}
+  {
+    m_k.reserve(m_P.size());
+    for(const Sample& s : m_P)
+      m_k.push_back(std::hypot(s.k_max, s.k_min) * m_scale);
+  }
 
   void operator()(std::size_t i, std::vector<Transformation>& found, Pairing_counts& counts) const
   {
     const Source a(m_P[i], i, *this);
-    const std::size_t j_begin = a.s.is_corner() ? m_n_surface : 0, j_end = a.s.is_corner() ? m_P.size() : m_n_surface;
-    for(int pass = 0; pass < (m_reflections ? 2 : 1); ++pass) {
-      const bool mirrored = pass == 1;
-      for(std::size_t j = j_begin; j < j_end; ++j) {
-        if(j == i && !mirrored)
-          continue;
-        double w;
-        if(!signatures_agree(a, m_P[j], w, counts))
-          continue;
-        const std::size_t first = found.size();
-        add_alignments(a, j, mirrored, w, found, counts);
-        if(found.size() == first + 2)
-          order_sign_choices(a, found[first], found[first + 1]);
+    for_each_compatible(a, counts, [&](std::size_t j, bool mirrored, double w) {
+      if(!kept(a, j, mirrored)) {
+        counts.thinned += 2;
+        return;
       }
-    }
+      const std::size_t first = found.size();
+      add_alignments(a, j, mirrored, w, found, counts);
+      if(found.size() == first + 2)
+        order_sign_choices(a, found[first], found[first + 1]);
+    });
+  }
+
+  // From now on, each compatible surface pair is aligned with probability
+  // `fraction`, drawn from its key (source, target, mirrored) and `seed`.
+  void thin(double fraction, unsigned int seed)
+  {
+    m_kept_fraction = fraction;
+    m_seed = seed;
   }
 
 private:
@@ -325,7 +338,7 @@ private:
   {
     Source(const Sample& sample, std::size_t index, const Source_pairing& pairing)
       : s(sample), i(index), p((sample.point - pairing.m_c) / pairing.m_scale), frame(pairing.frame(sample, false)),
-        k(std::hypot(sample.k_max, sample.k_min) * pairing.m_scale)
+        k(pairing.m_k[index])
     {}
     const Sample& s;
     std::size_t i;
@@ -334,14 +347,38 @@ private:
     double k;
   };
 
+  // Calls f(j, mirrored, w) for each target j whose signature agrees with
+  // the source's at scale w (surface samples with surface samples, corners
+  // with corners), direct then mirrored, in target order.
+  template <class F>
+  void for_each_compatible(const Source& a, Pairing_counts& counts, const F& f) const
+  {
+    const std::size_t j_begin = a.s.is_corner() ? m_n_surface : 0, j_end = a.s.is_corner() ? m_P.size() : m_n_surface;
+    for(int pass = 0; pass < (m_reflections ? 2 : 1); ++pass) {
+      const bool mirrored = pass == 1;
+      for(std::size_t j = j_begin; j < j_end; ++j) {
+        double w;
+        if((j != a.i || mirrored) && signatures_agree(a, j, w, counts))
+          f(j, mirrored, w);
+      }
+    }
+  }
+
+  bool kept(const Source& a, std::size_t j, bool mirrored) const
+  {
+    return m_kept_fraction >= 1. || a.s.is_corner() ||
+        keyed_uniform(m_seed, a.i, 2 * std::uint64_t(j) + (mirrored ? 1 : 0)) < m_kept_fraction;
+  }
+
   // Corners: the same signature. Surface samples: the same curvatures, up to
   // the scale w of the transformation. The curvature ratio is a noisy scale
   // estimate (about 10%), which would smear every rigid symmetry's votes
   // along s: a pair whose curvatures agree at scale 1 votes as a rigid
   // motion, the simpler model.
-  bool signatures_agree(const Source& source, const Sample& b, double& w, Pairing_counts& counts) const
+  bool signatures_agree(const Source& source, std::size_t j, double& w, Pairing_counts& counts) const
   {
     const Sample& a = source.s;
+    const Sample& b = m_P[j];
     w = 1.;
     if(a.is_corner()) {
       ++counts.tested;
@@ -351,7 +388,7 @@ private:
       }
       return true;
     }
-    const double scale = m_scale, ka = source.k, kb = std::hypot(b.k_max, b.k_min) * scale;
+    const double scale = m_scale, ka = source.k, kb = m_k[j];
     auto agree = [&](double w) {
       const double tolerance = m_tolerances.curvature * (std::max)(ka, w * kb) + m_tolerances.curvature_noise * (std::max)(1., w);
       return std::abs(a.k_max * scale - w * b.k_max * scale) <= tolerance &&
@@ -448,7 +485,48 @@ private:
   const Eigen::Matrix4d m_normalization, m_denormalization, m_mirror_normalised;
   const bool m_votes_in_frame;
   const Eigen::Matrix4d m_to_votes, m_from_votes; // from the samples' frame to the votes', and back
+  std::vector<double> m_k; // each sample's |k| times the scale
+  double m_kept_fraction = 1.;
+  unsigned int m_seed = 0;
 };
+
+// The pairing's pilot: every 8th of the surface sources (corner sources
+// are few, and never thinned)
+inline std::vector<char> pilot_slots(const std::vector<std::size_t>& sources, std::size_t n_surface)
+{
+  std::vector<char> pilot(sources.size(), 0);
+  std::size_t k = 0;
+  for(std::size_t slot = 0; slot < sources.size(); ++slot)
+    if(sources[slot] < n_surface)
+      pilot[slot] = (k++ % 8) == 0;
+  return pilot;
+}
+
+// The probability with which a surface pair whose curvatures agree is
+// aligned, so that the votes that the pilot's foretell for all surface
+// sources are about `maximum` (1 if fewer): on a continuum of
+// near-symmetries (a cylinder, a flat blade) nearly every pair votes, and
+// the votes, hence the clustering's and the extraction's work and memory,
+// grow as the square of the samples. A uniform draw keeps the cloud's
+// density in shape, only sparser. (Many copies of a part vote for their
+// true symmetries, a few votes each: the budget is on votes, which they
+// cast far fewer of than a continuum, not on compatible pairs.)
+inline double aligned_fraction(const std::vector<std::vector<Transformation> >& found, const std::vector<char>& pilot,
+                               const std::vector<std::size_t>& sources, std::size_t n_surface, std::size_t maximum)
+{
+  std::size_t pilot_votes = 0, pilot_sources = 0, surface_sources = 0;
+  for(std::size_t slot = 0; slot < sources.size(); ++slot) {
+    surface_sources += sources[slot] < n_surface ? 1 : 0;
+    if(pilot[slot]) {
+      pilot_votes += found[slot].size();
+      ++pilot_sources;
+    }
+  }
+  if(pilot_sources == 0)
+    return 1.;
+  const double foretold = double(pilot_votes) * double(surface_sources) / double(pilot_sources);
+  return foretold <= double(maximum) ? 1. : double(maximum) / foretold;
+}
 
 // The votes of each source, in source order, into `cloud` (each source's
 // freed once appended: the reserved block is touched only as it is
@@ -463,6 +541,7 @@ inline void gather_votes(std::vector<std::vector<Transformation> >& found, const
     cloud.pairs_tested += counts[slot].tested;
     cloud.rejected_signature += counts[slot].signature;
     cloud.rejected_alignment += counts[slot].alignment;
+    cloud.pairs_thinned += counts[slot].thinned;
   }
   cloud.transformations.reserve(total);
   for(std::vector<Transformation>& votes : found) {
@@ -499,7 +578,16 @@ Both tests widen with the noise that `sample_surface()` measured: the
 curvatures may also differ by \f$ \sqrt{2} \f$ times their noise's standard
 error, and the accepted patch distance is `alignment_tolerance` times
 \f$ \sqrt{h^2 + 4\nu^2} \f$ (\f$ h \f$ the support spacing, \f$ \nu \f$ the
-noise level), which is \f$ h \f$ on a clean input. Every kept transformation is mapped to the
+noise level), which is \f$ h \f$ on a clean input.
+Every eighth surface source is paired first: when its votes foretell more
+than `maximum_number_of_votes` for all the surface sources (a continuum of
+near-symmetries: on a cylinder or a flat blade nearly every pair votes, and
+the votes would grow as the square of the samples), every surface pair whose
+curvatures agree is aligned with the probability
+(`Transformation_cloud::aligned_fraction`) that keeps about that many votes,
+drawn from the pair and `random_seed` (the same for any thread count); the
+votes keep their density's shape, only sparser. Corner pairs are all
+aligned. Every kept transformation is mapped to the
 Lie algebra in normalised coordinates, so that its log-vector does not depend
 on the placement, orientation or scale of the input except through the adjoint
 (with `normalize_input(false)`, in the input's own coordinates).
@@ -510,7 +598,7 @@ on the placement, orientation or scale of the input except through the adjoint
 \param np optional named parameters among:
 \cgalNamedParamsBegin
 \cgalParamNBegin{random_seed}
-  \cgalParamDescription{seed of the choice of \f$ P' \f$}
+  \cgalParamDescription{seed of the choice of \f$ P' \f$ (and of the pairs drawn beyond `maximum_number_of_votes`)}
   \cgalParamType{`unsigned int`}
   \cgalParamDefault{0}
 \cgalParamNEnd
@@ -534,6 +622,11 @@ on the placement, orientation or scale of the input except through the adjoint
   \cgalParamType{`double`}
   \cgalParamDefault{1.0}
 \cgalParamNEnd
+\cgalParamNBegin{parameters::maximum_number_of_votes}
+  \cgalParamDescription{about the most votes of surface pairs; beyond, a seeded uniform draw of the pairs is aligned}
+  \cgalParamType{`std::size_t`}
+  \cgalParamDefault{1,000,000}
+\cgalParamNEnd
 \cgalParamNBegin{parameters::lie_algebra_map}
   \cgalParamDescription{the map of the transformations to the voting domain}
   \cgalParamType{a model of `LieAlgebraMap`}
@@ -551,7 +644,7 @@ on the placement, orientation or scale of the input except through the adjoint
 \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\pre `curvature_tolerance` > 0, `alignment_tolerance` > 0, and `samples` has a
+\pre `curvature_tolerance` > 0, `alignment_tolerance` > 0, `maximum_number_of_votes` > 0, and `samples` has a
 positive scale and a support (as `sample_surface()` makes them).
 \throws std::invalid_argument in a release build if a precondition does not hold, a CGAL
 precondition failure in a debug build (see \ref SD_invalid_input).
@@ -570,8 +663,10 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const bool reflections = choose_parameter(get_parameter(np, internal_np::reflections), true);
   const double curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), parameters::defaults::curvature_tolerance);
   const double alignment_tolerance = choose_parameter(get_parameter(np, internal_np::alignment_tolerance), parameters::defaults::alignment_tolerance);
+  const std::size_t maximum_votes = choose_parameter(get_parameter(np, internal_np::maximum_number_of_votes), parameters::defaults::maximum_number_of_votes);
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(curvature_tolerance > 0 && alignment_tolerance > 0,
       "pair_samples: tolerances must be positive");
+  CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(maximum_votes > 0, "pair_samples: maximum_number_of_votes must be positive");
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(samples.scale > 0 && !samples.support.empty(),
       "pair_samples: the sample set has no scale or support (use sample_surface())");
 
@@ -588,21 +683,35 @@ Transformation_cloud pair_samples(const Sample_set& samples,
   const internal::Pairing_support support(samples, alignment_tolerance, ConcurrencyTag());
   // two estimates of a curvature may differ by their noise, whatever the curvature
   const double curvature_noise = std::sqrt(2.) * samples.noise.curvature_error * samples.scale;
-  const internal::Source_pairing<LieAlgebraMap> pair_source(samples, support, cloud, lie, {curvature_tolerance, curvature_noise},
-                                                            rigid_only, reflections);
+  internal::Source_pairing<LieAlgebraMap> pair_source(samples, support, cloud, lie, {curvature_tolerance, curvature_noise},
+                                                      rigid_only, reflections);
   const std::vector<std::size_t> sources =
       internal::pairing_sources(samples.samples.size(), samples.corners, seed);
+  const std::size_t n_surface = samples.samples.size() - samples.corners;
+  const std::vector<char> pilot = internal::pilot_slots(sources, n_surface);
   std::vector<std::vector<Transformation> > found(sources.size());
   std::vector<internal::Pairing_counts> counts(sources.size());
-  std::vector<std::size_t> source_slots(sources.size());
-  std::iota(source_slots.begin(), source_slots.end(), std::size_t(0));
-  internal::Progress::Loop pairing(progress, 0.05, 0.95, sources.size());
-  CGAL::for_each<ConcurrencyTag>(source_slots, [&](std::size_t slot) {
-    if(pairing.cancelled())
-      return false;
-    pair_source(sources[slot], found[slot], counts[slot]);
-    return pairing.step();
-  });
+  // the pilot's sources, then the others (all again, thinned, when the pilot foretells too many votes)
+  auto pair_slots = [&](bool in_pilot, double from, double to) {
+    std::vector<std::size_t> slots;
+    for(std::size_t slot = 0; slot < sources.size(); ++slot)
+      if(in_pilot ? pilot[slot] != 0 : (pilot[slot] == 0 || cloud.aligned_fraction < 1.))
+        slots.push_back(slot);
+    internal::Progress::Loop pairing(progress, from, to, slots.size());
+    CGAL::for_each<ConcurrencyTag>(slots, [&](std::size_t slot) {
+      if(pairing.cancelled())
+        return false;
+      found[slot].clear();
+      counts[slot] = internal::Pairing_counts();
+      pair_source(sources[slot], found[slot], counts[slot]);
+      return pairing.step();
+    });
+  };
+  pair_slots(true, 0.05, 0.15);
+  cloud.aligned_fraction = internal::aligned_fraction(found, pilot, sources, n_surface, maximum_votes);
+  pair_source.thin(cloud.aligned_fraction, seed);
+  if(!progress.cancelled())
+    pair_slots(false, 0.15, 0.95);
   if(progress.cancelled())
     return cloud; // no votes
   internal::gather_votes(found, counts, cloud);

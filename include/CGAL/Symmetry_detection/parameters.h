@@ -22,6 +22,7 @@ enum rigid_only_t { rigid_only };
 enum reflections_t { reflections };
 enum curvature_tolerance_t { curvature_tolerance };
 enum alignment_tolerance_t { alignment_tolerance };
+enum maximum_number_of_votes_t { maximum_number_of_votes };
 enum kernel_size_ratio_t { kernel_size_ratio };
 enum number_of_seeds_t { number_of_seeds };
 enum minimum_area_ratio_t { minimum_area_ratio };
@@ -60,6 +61,7 @@ constexpr double flatness_threshold = 0.05;       ///< `flatness_threshold`
 constexpr double sharp_angle = 30;                ///< `sharp_angle` (degrees)
 constexpr double curvature_tolerance = 0.15;      ///< `curvature_tolerance`
 constexpr double alignment_tolerance = 1.0;       ///< `alignment_tolerance`
+constexpr std::size_t maximum_number_of_votes = 1000000; ///< `maximum_number_of_votes`
 constexpr double kernel_size_ratio = 0.02;        ///< `kernel_size_ratio`
 constexpr std::size_t number_of_seeds = 2000;     ///< `number_of_seeds`
 /// regulariser \f$ \varepsilon \f$ of the metric `detect_symmetries()` clusters with (radians)
@@ -104,6 +106,9 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(reflections)
 CGAL_SYMMETRY_DETECTION_PARAMETER(curvature_tolerance)
 /// mean distance, in support spacings, accepted between a mapped patch and the surface. Default 1.
 CGAL_SYMMETRY_DETECTION_PARAMETER(alignment_tolerance)
+/// about the most votes of surface pairs: when a pilot of the sources foretells more, a seeded uniform
+/// draw of the pairs is aligned (`pair_samples()`). Default 1,000,000.
+CGAL_SYMMETRY_DETECTION_PARAMETER(maximum_number_of_votes)
 /// mean-shift kernel size as a fraction of the mean distance between random transformations. Default 0.02.
 CGAL_SYMMETRY_DETECTION_PARAMETER(kernel_size_ratio)
 /// number of mean-shift seeds (all transformations when fewer). Default 2000.

@@ -33,6 +33,23 @@ private:
   std::mt19937_64 m_engine;
 };
 
+// splitmix64's finaliser: a bijection of 64-bit words that mixes every bit
+inline std::uint64_t mixed(std::uint64_t z)
+{
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// A uniform double in [0, 1) drawn from a key (a, b) and a seed, not from a
+// sequence: the draw of one key does not depend on which keys were drawn
+// before, so parallel loops draw the same whatever their order.
+inline double keyed_uniform(std::uint64_t seed, std::uint64_t a, std::uint64_t b)
+{
+  return static_cast<double>(mixed(seed ^ mixed(a ^ mixed(b))) >> 11) * 0x1.0p-53;
+}
+
 } // namespace internal
 } // namespace Symmetry_detection
 } // namespace CGAL
