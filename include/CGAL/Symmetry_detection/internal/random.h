@@ -1,10 +1,11 @@
 // Copyright (c) 2026 CGAL Symmetry_detection contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The package's only source of randomness: a 64-bit Mersenne twister, whose
+// The package's only sources of randomness: a 64-bit Mersenne twister, whose
 // sequence the C++ standard fixes, read as 53-bit doubles by hand (the
-// standard distributions are implementation defined), so that one seed gives
-// one result everywhere.
+// standard distributions are implementation defined), and a keyed draw
+// (splitmix64's finaliser) for loops whose draws must not depend on their
+// order; so that one seed gives one result everywhere.
 
 #ifndef CGAL_SYMMETRY_DETECTION_INTERNAL_RANDOM_H
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_RANDOM_H
