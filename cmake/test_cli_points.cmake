@@ -1,7 +1,8 @@
 # The command-line program on a point set without normals: the vertices of
 # CGAL's turbine.off (a surface of revolution about x, with blades) written as
 # .xyz. It must estimate and orient the normals, report the points, and find
-# a rotation about the x axis on most of the surface first.
+# a rotation about the x axis on most of the surface first. Its JSON goes to
+# standard output (--json -), which must then hold the JSON alone.
 # Run by CTest with -DPROGRAM=... -DMESH=... -DWORK=... (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -11,12 +12,15 @@ string(REGEX MATCH "^[0-9]+" n "${counts}")
 list(SUBLIST lines 2 ${n} points)
 list(JOIN points "\n" text)
 file(WRITE "${WORK}/turbine.xyz" "${text}\n")
-execute_process(COMMAND "${PROGRAM}" "${WORK}/turbine.xyz" --json "${WORK}/turbine.json" --quiet
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND "${PROGRAM}" "${WORK}/turbine.xyz" --json - --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "point-set run failed (${rc}): ${err}")
 endif()
-file(READ "${WORK}/turbine.json" json)
+string(JSON keys ERROR_VARIABLE not_json LENGTH "${json}")
+if(not_json)
+  message(FATAL_ERROR "standard output is not the JSON alone (${not_json}): ${json}")
+endif()
 string(JSON count GET "${json}" input points)
 string(JSON faces GET "${json}" input faces)
 if(NOT count EQUAL n OR NOT faces EQUAL 0)
@@ -28,4 +32,4 @@ string(JSON dx GET "${json}" symmetries 0 axis direction 0)
 if(NOT type STREQUAL "rotation" OR area LESS 0.8 OR (dx LESS 0.999 AND dx GREATER -0.999))
   message(FATAL_ERROR "expected a rotation about x on 80% of the points first, got ${type}, area ${area}, d_x ${dx}")
 endif()
-message(STATUS "${out}")
+message(STATUS "${err}")

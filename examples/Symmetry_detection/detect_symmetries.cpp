@@ -309,7 +309,13 @@ void run(const Input& input, const InputNamedParameters& input_np, const Options
   if(!options.quiet && isatty_stderr())
     std::fprintf(stderr, "\n");
   r.total_ms = ms_since(start);
-  print_table(r);
+  // the table on standard output, or on standard error when the JSON goes
+  // there (`--json -`: only the JSON, parseable, on standard output; the
+  // table then stays out with --quiet)
+  if(options.json != "-")
+    print_table(r, stdout);
+  else if(!options.quiet)
+    print_table(r, stderr);
   if(!options.json.empty())
     write_file(options.json, results_json(r));
   write_regions(input, input_np, r.symmetries, options);

@@ -82,39 +82,40 @@ std::string geometry_of_orbit(const Orbit& o)
   return text;
 }
 
+// The table of what was found, written to `out`
 template <class R>
-void print_table(const R& r)
+void print_table(const R& r, std::FILE* out)
 {
   const SD::Detection_statistics& stats = r.stats;
   const std::string size = r.points == 0 ? std::to_string(r.vertices) + " vertices, " + std::to_string(r.faces) + " faces"
                                          : std::to_string(r.points) + " points";
-  std::printf("%s: %s; %zu samples (%zu at corners), %zu votes, %zu clusters, %.0f ms\n", r.path.c_str(), size.c_str(),
-              stats.samples, stats.corner_samples, stats.transformations, stats.clusters, r.total_ms);
-  std::printf("noise level %.2e of the diagonal (jet fits on %zu points), tolerance %.2e\n",
-              stats.bbox_diagonal > 0 ? stats.noise_level / stats.bbox_diagonal : 0., stats.number_of_neighbors,
-              stats.bbox_diagonal > 0 ? stats.tolerance / stats.bbox_diagonal : 0.);
-  std::printf("%3s  %-16s %6s %9s %8s  %s\n", "id", "type", "votes", "rms_rel", "area", "axis / plane / vector");
+  std::fprintf(out, "%s: %s; %zu samples (%zu at corners), %zu votes, %zu clusters, %.0f ms\n", r.path.c_str(), size.c_str(),
+               stats.samples, stats.corner_samples, stats.transformations, stats.clusters, r.total_ms);
+  std::fprintf(out, "noise level %.2e of the diagonal (jet fits on %zu points), tolerance %.2e\n",
+               stats.bbox_diagonal > 0 ? stats.noise_level / stats.bbox_diagonal : 0., stats.number_of_neighbors,
+               stats.bbox_diagonal > 0 ? stats.tolerance / stats.bbox_diagonal : 0.);
+  std::fprintf(out, "%3s  %-16s %6s %9s %8s  %s\n", "id", "type", "votes", "rms_rel", "area", "axis / plane / vector");
   for(std::size_t k = 0; k < r.symmetries.size(); ++k) {
     const auto& s = r.symmetries[k];
-    std::printf("%3zu  %-16s %6s %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind()).c_str(),
-                s.is_composed() ? "comp." : std::to_string(s.votes()).c_str(), s.rms_error_ratio(), 100 * s.area_ratio(),
-                geometry_of(s).c_str(), std::abs(s.scale() - 1) > 1e-2 ? (" scale " + std::to_string(s.scale())).c_str() : "");
+    std::fprintf(out, "%3zu  %-16s %6s %9.2e %7.1f%%  %s%s\n", k, SD::to_string(s.kind()).c_str(),
+                 s.is_composed() ? "comp." : std::to_string(s.votes()).c_str(), s.rms_error_ratio(), 100 * s.area_ratio(),
+                 geometry_of(s).c_str(), std::abs(s.scale() - 1) > 1e-2 ? (" scale " + std::to_string(s.scale())).c_str() : "");
   }
   if(r.symmetries.empty())
-    std::printf("no symmetry found\n");
+    std::fprintf(out, "no symmetry found\n");
   if(r.orbits_asked) {
-    std::printf("%3s  %-13s %3s %6s %6s  %s\n", "id", "orbit", "dim", "order", "votes", "generator / members");
+    std::fprintf(out, "%3s  %-13s %3s %6s %6s  %s\n", "id", "orbit", "dim", "order", "votes", "generator / members");
     for(std::size_t k = 0; k < r.orbits.size(); ++k) {
       const auto& o = r.orbits[k];
       std::string members;
       for(std::size_t m : o.members())
         members += (members.empty() ? "" : ",") + std::to_string(m);
-      std::printf("%3zu  %-13s %3zu %6s %6zu  %s; members %s\n", k, SD::to_string(o.kind()).c_str(), o.dimension(),
-                  o.is_continuous() ? "-" : std::to_string(o.order()).c_str(), o.votes(), geometry_of_orbit(o).c_str(),
-                  members.c_str());
+      std::fprintf(out, "%3zu  %-13s %3zu %6s %6zu  %s; members %s\n", k, SD::to_string(o.kind()).c_str(), o.dimension(),
+                   o.is_continuous() ? "-" : std::to_string(o.order()).c_str(), o.votes(), geometry_of_orbit(o).c_str(),
+                   members.c_str());
     }
     if(r.orbits.empty())
-      std::printf("no orbit found\n");
+      std::fprintf(out, "no orbit found\n");
   }
   if(r.group_asked) {
     std::string generators;
@@ -123,9 +124,9 @@ void print_table(const R& r)
     std::size_t composed = 0;
     for(const auto& s : r.symmetries)
       composed += s.is_composed() ? 1 : 0;
-    std::printf("group %s: %s%zu elements about (%.3g %.3g %.3g), generators %s; %zu found by composition (comp.)\n",
-                r.group.name().c_str(), r.group.is_continuous() ? "continuous, " : "", r.group.order(),
-                r.group.center().x(), r.group.center().y(), r.group.center().z(), generators.empty() ? "none" : generators.c_str(), composed);
+    std::fprintf(out, "group %s: %s%zu elements about (%.3g %.3g %.3g), generators %s; %zu found by composition (comp.)\n",
+                 r.group.name().c_str(), r.group.is_continuous() ? "continuous, " : "", r.group.order(),
+                 r.group.center().x(), r.group.center().y(), r.group.center().z(), generators.empty() ? "none" : generators.c_str(), composed);
   }
 }
 
