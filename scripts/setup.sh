@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs, from Debian packages, whatever of the build dependencies is
-# missing (Debian 12, as root). Safe to run again: does nothing when all
+# missing (Debian 12, as root), and of the packages named as arguments
+# (scripts/test.sh adds clang). Safe to run again: does nothing when all
 # are present.
+#   scripts/setup.sh [PACKAGE...]
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev
-          libtbb-dev doxygen libcgal-demo nlohmann-json3-dev)
+          libtbb-dev doxygen libcgal-demo nlohmann-json3-dev "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the core's tests and the fuzz replay with AddressSanitizer and
 # UndefinedBehaviorSanitizer, float-cast-overflow included (GCC leaves it
-# out of `undefined`; Clang's has it) (-O1, in build-sanitize/) and runs them: any
+# out of `undefined`; Clang's has it) (-O1, in build-sanitize/, with Clang
+# when it configures a new one: it compiles these programs in about half
+# GCC's time, and the package then meets a second compiler) and runs them: any
 # report aborts the program, which fails its test. The fuzz replay runs the
 # command-line program's input path (read_input.h: every reader, the checks,
 # the normal estimation) and every stage of the pipeline (detection, orbits,
@@ -18,6 +20,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 step=${1:-all}
 if [ "$step" != run ]; then
+  if [ ! -f build-sanitize/CMakeCache.txt ] && command -v clang++ >/dev/null; then
+    export CXX=clang++
+  fi
   # -O1 and line tables only: the reports need no more, and each program
   # compiles in about half the time of -O2 -g
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
