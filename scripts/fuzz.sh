@@ -12,9 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 jobs=${2:-1}
-if ! command -v clang++ >/dev/null; then
-  apt-get update >/dev/null && apt-get install -y --no-install-recommends clang >/dev/null
-fi
+# Clang, and its sanitizer and libFuzzer runtimes (only recommended by clang)
+bash scripts/setup.sh clang libclang-rt-14-dev
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DSYMMETRY_DETECTION_SANITIZE=address,undefined \
       -DSYMMETRY_DETECTION_FUZZ=ON -DSYMMETRY_DETECTION_BUILD_BENCHMARKS=OFF >/dev/null

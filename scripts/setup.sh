@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs, from Debian packages, whatever of the build dependencies is
 # missing (Debian 12, as root), and of the packages named as arguments
-# (scripts/test.sh adds clang). Safe to run again: does nothing when all
-# are present.
+# (scripts/test.sh and scripts/fuzz.sh add clang and its runtimes). Safe to
+# run again: does nothing when all are present.
 #   scripts/setup.sh [PACKAGE...]
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev

@@ -8,7 +8,7 @@
 # what both take together.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh clang # (for the sanitized build)
+bash scripts/setup.sh clang libclang-rt-14-dev # (the sanitized build: clang only recommends its runtimes)
 bash scripts/build.sh --target test_programs
 sanitized_log=build/sanitized_build.log
 SANITIZE_JOBS=1 bash scripts/test_sanitized.sh build >"$sanitized_log" 2>&1 &
