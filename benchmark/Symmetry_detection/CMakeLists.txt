@@ -46,5 +46,5 @@ if(SYMMETRY_DETECTION_BUILD_TESTS)
   add_test(NAME reproduce_paper_quick
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:reproduce_paper>
                    -DWORK=${CMAKE_BINARY_DIR}/reproduction_quick -P ${CMAKE_SOURCE_DIR}/cmake/test_reproduce_paper.cmake)
-  set_tests_properties(reproduce_paper_quick PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${CGAL_DATA_DIR}")
+  set_tests_properties(reproduce_paper_quick PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${CGAL_DATA_DIR}" COST 100)
 endif()

@@ -18,6 +18,9 @@ target_compile_definitions(test_lie_algebra PRIVATE CGAL_DEBUG)
 add_test(NAME consumer_project_builds_against_installed_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -P ${CMAKE_SOURCE_DIR}/cmake/test_consumer.cmake)
+# (CTest starts the costliest first: this one-core compile of 3.5 minutes,
+# started last, ran alone at the end of CI's suite)
+set_tests_properties(consumer_project_builds_against_installed_package PROPERTIES COST 1000)
 
 sd_test(test_detection test_detection.cpp)
 
