@@ -2,7 +2,8 @@
 # CGAL's turbine.off (a surface of revolution about x, with blades) written as
 # .xyz. It must estimate and orient the normals, report the points, and find
 # a rotation about the x axis on most of the surface first. Its JSON goes to
-# standard output (--json -), which must then hold the JSON alone.
+# standard output (--json -), which must then hold the JSON alone (the table
+# and the messages go to standard error, shown below).
 # Run by CTest with -DPROGRAM=... -DMESH=... -DWORK=... (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -12,7 +13,7 @@ string(REGEX MATCH "^[0-9]+" n "${counts}")
 list(SUBLIST lines 2 ${n} points)
 list(JOIN points "\n" text)
 file(WRITE "${WORK}/turbine.xyz" "${text}\n")
-execute_process(COMMAND "${PROGRAM}" "${WORK}/turbine.xyz" --json - --quiet
+execute_process(COMMAND "${PROGRAM}" "${WORK}/turbine.xyz" --json -
                 RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "point-set run failed (${rc}): ${err}")
