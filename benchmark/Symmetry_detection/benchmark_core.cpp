@@ -18,11 +18,18 @@ std::vector<Eigen::Matrix4d> random_similarities(std::size_t n)
   std::mt19937_64 gen(1);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Eigen::Matrix4d> out;
+  // one draw per statement, so that every compiler draws the same (the
+  // order of a call's arguments or an operator's operands is unspecified)
+  auto vector = [&] {
+    const double z = u(gen), y = u(gen), x = u(gen);
+    return Eigen::Vector3d(x, y, z);
+  };
   for(std::size_t i = 0; i < n; ++i) {
     Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
-    const Eigen::Vector3d axis = Eigen::Vector3d(u(gen), u(gen), u(gen)).normalized();
-    a.topLeftCorner<3, 3>() = std::exp(0.5 * u(gen)) * Eigen::AngleAxisd(M_PI * (0.5 + 0.5 * u(gen)), axis).toRotationMatrix();
-    a.topRightCorner<3, 1>() = Eigen::Vector3d(u(gen), u(gen), u(gen)) * 10.;
+    const Eigen::Vector3d axis = vector().normalized();
+    const double angle = M_PI * (0.5 + 0.5 * u(gen));
+    a.topLeftCorner<3, 3>() = std::exp(0.5 * u(gen)) * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    a.topRightCorner<3, 1>() = vector() * 10.;
     out.push_back(a);
   }
   return out;

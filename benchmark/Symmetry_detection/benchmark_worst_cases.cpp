@@ -61,6 +61,15 @@ Mesh open_cylinder(int nu, int nv)
   return m;
 }
 
+// A vector of three draws of `d`, one per statement, so that every compiler
+// draws the same (the order of a call's arguments is unspecified).
+template <class Distribution>
+K::Vector_3 random_vector(Distribution& d, std::mt19937& rng)
+{
+  const double z = d(rng), y = d(rng), x = d(rng);
+  return K::Vector_3(x, y, z);
+}
+
 // n random triangles in the unit cube, each of its own three vertices
 Mesh triangle_soup(int n, unsigned seed)
 {
@@ -68,9 +77,11 @@ Mesh triangle_soup(int n, unsigned seed)
   std::uniform_real_distribution<double> u(0., 1.);
   Mesh m;
   for(int k = 0; k < n; ++k) {
-    const K::Point_3 a(u(rng), u(rng), u(rng));
-    const K::Vector_3 e(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), f(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
-    m.add_face(m.add_vertex(a), m.add_vertex(a + 0.05 * e), m.add_vertex(a + 0.05 * f));
+    const K::Point_3 a = CGAL::ORIGIN + random_vector(u, rng);
+    const K::Vector_3 e = random_vector(u, rng) - K::Vector_3(0.5, 0.5, 0.5);
+    const K::Vector_3 f = random_vector(u, rng) - K::Vector_3(0.5, 0.5, 0.5);
+    const auto vf = m.add_vertex(a + 0.05 * f), ve = m.add_vertex(a + 0.05 * e), va = m.add_vertex(a); // (GCC's order)
+    m.add_face(va, ve, vf);
   }
   return m;
 }
@@ -83,9 +94,9 @@ std::vector<Point_with_normal> random_points(int n, unsigned seed)
   std::normal_distribution<double> g;
   std::vector<Point_with_normal> points;
   for(int k = 0; k < n; ++k) {
-    K::Vector_3 normal(g(rng), g(rng), g(rng));
+    K::Vector_3 normal = random_vector(g, rng);
     normal = normal / std::sqrt(normal.squared_length());
-    points.emplace_back(K::Point_3(u(rng), u(rng), u(rng)), normal);
+    points.emplace_back(CGAL::ORIGIN + random_vector(u, rng), normal);
   }
   return points;
 }

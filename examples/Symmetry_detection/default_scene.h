@@ -27,9 +27,13 @@ inline Mesh default_scene()
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> height(0.1, 0.3);
   std::vector<std::pair<Eigen::Vector3d, double> > bumps;
-  for(int k = 0; k < 80; ++k)
-    bumps.emplace_back(Eigen::Vector3d(normal(gen), normal(gen), normal(gen)).normalized(),
-                       height(gen) * (k % 2 ? 1. : -0.6));
+  for(int k = 0; k < 80; ++k) {
+    // one draw per statement, so that every compiler makes the same scene
+    // (the order of a call's arguments is unspecified)
+    const double h = height(gen) * (k % 2 ? 1. : -0.6);
+    const double z = normal(gen), y = normal(gen), x = normal(gen);
+    bumps.emplace_back(Eigen::Vector3d(x, y, z).normalized(), h);
+  }
   auto ball_point = [&](double theta, double phi) {
     const Eigen::Vector3d x(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
     double r = 1.;

@@ -57,7 +57,8 @@ inline Mesh with_noise(const Mesh& m, double edges, unsigned seed)
   std::normal_distribution<double> normal(0., edges * mean_edge_length(m));
   for(auto v : out.vertices()) {
     const K::Point_3& p = out.point(v);
-    out.point(v) = K::Point_3(p.x() + normal(gen), p.y() + normal(gen), p.z() + normal(gen));
+    const double dz = normal(gen), dy = normal(gen), dx = normal(gen); // one draw per statement: see sd_test::Random
+    out.point(v) = K::Point_3(p.x() + dx, p.y() + dy, p.z() + dz);
   }
   return out;
 }
@@ -132,9 +133,12 @@ inline std::vector<Eigen::Matrix4d> random_placements(unsigned seed, int n, doub
 {
   Random rnd(seed);
   std::vector<Eigen::Matrix4d> out;
-  for(int k = 0; k < n; ++k)
-    out.push_back(similarity(max_scale > 1. ? std::exp(rnd.uniform(-std::log(max_scale), std::log(max_scale))) : 1.,
-                             rnd.rotation(), Eigen::Vector3d(4. * k, rnd.uniform(-2, 2), rnd.uniform(-2, 2))));
+  for(int k = 0; k < n; ++k) {
+    const double z = rnd.uniform(-2, 2), y = rnd.uniform(-2, 2);
+    const Eigen::Matrix3d R = rnd.rotation();
+    const double w = max_scale > 1. ? std::exp(rnd.uniform(-std::log(max_scale), std::log(max_scale))) : 1.;
+    out.push_back(similarity(w, R, Eigen::Vector3d(4. * k, y, z)));
+  }
   return out;
 }
 

@@ -395,7 +395,7 @@ struct Three_copies
   {
     sd_test::Random rnd(seed);
     for(int k = 0; k < 3; ++k)
-      placements.push_back(sd_test::rigid(rnd.rotation(), rnd.in_ball(6.)));
+      placements.push_back(sd_test::random_similarity(rnd, 1., 6.));
     mesh = sd_test::copies(sd_test::blob(seed), placements);
   }
   std::vector<Eigen::Matrix4d> truth() const
@@ -542,7 +542,7 @@ TEST(PairSamples, ThinsAContinuumToItsBudgetAsASeededSubsetForAnyThreadCountAndP
     ASSERT_EQ(parallel.transformations[v].matrix, thin.transformations[v].matrix);
   // the same pairs on the moved, rotated and scaled torus
   sd_test::Random rnd(35);
-  const Eigen::Matrix4d F = sd_test::similarity(3.7, rnd.rotation(), rnd.in_ball(50.));
+  const Eigen::Matrix4d F = sd_test::random_similarity(rnd, 3.7, 50.);
   const auto moved = SD::pair_samples(SD::sample_surface(sd_test::transformed(torus, F), SDP::number_of_samples(800)),
                                       SDP::maximum_number_of_votes(budget));
   ASSERT_EQ(moved.transformations.size(), thin.transformations.size());
@@ -568,8 +568,10 @@ TEST(PairSamples, PointGridOfALongOrFlatSetHasBoundedCells)
   sd_test::Random rnd(36);
   std::vector<Eigen::Vector3d> line, sheet;
   for(int k = 0; k < 3000; ++k) {
-    line.push_back(Eigen::Vector3d(rnd.uniform(-1e12, 1e12), rnd.uniform(-1, 1), 0.));
-    sheet.push_back(Eigen::Vector3d(rnd.uniform(-1e7, 1e7), rnd.uniform(-1e7, 1e7), 0.));
+    const double y = rnd.uniform(-1, 1), x = rnd.uniform(-1e12, 1e12); // one draw per statement: see sd_test::Random
+    line.push_back(Eigen::Vector3d(x, y, 0.));
+    const double sheet_y = rnd.uniform(-1e7, 1e7), sheet_x = rnd.uniform(-1e7, 1e7);
+    sheet.push_back(Eigen::Vector3d(sheet_x, sheet_y, 0.));
   }
   for(const auto* points : {&line, &sheet}) {
     const SD::internal::Point_grid grid(*points, 0.01);
@@ -602,6 +604,10 @@ TEST(PairSamples, PointGridGivesTheNearestPointWithinItsCell)
     sphere.push_back(rnd.unit_vector());
     segment.push_back(Eigen::Vector3d(rnd.uniform(-1, 1), 0.5, 0.5));
   }
+  auto far_away = [&rnd] { // one draw per statement: see sd_test::Random
+    const Eigen::Vector3d away = rnd.unit_vector() * 5.;
+    return Eigen::Vector3d(rnd.in_ball(1.) + away);
+  };
   for(const auto* points : {&sphere, &segment})
     for(double h : {0.01, 0.05, 0.3, 10.}) {
       const SD::internal::Point_grid grid(*points, h);
@@ -611,7 +617,7 @@ TEST(PairSamples, PointGridGivesTheNearestPointWithinItsCell)
         const Eigen::Vector3d q = k % 4 == 0   ? (*points)[k % points->size()]
                                   : k % 4 == 1 ? Eigen::Vector3d((*points)[k].normalized() * (1 + rnd.uniform(-0.05, 0.05)))
                                   : k % 4 == 2 ? rnd.in_ball(1.5)
-                                               : Eigen::Vector3d(rnd.in_ball(1.) + rnd.unit_vector() * 5.);
+                                               : far_away();
         double brute = std::numeric_limits<double>::infinity();
         for(const Eigen::Vector3d& p : *points) {
           const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
@@ -783,10 +789,14 @@ TEST(ClusterTransformations, ContinuumOfNearSymmetriesIsBoundedAndKeepsTheTrueMo
     cloud.transformations.push_back(t);
   };
   const Eigen::Vector3d axis(0, 0, 0.5), true_omega(0.9, 0.3, 0.), true_u(0.2, -0.4, 0.3);
-  for(int k = 0; k < 150000; ++k)
-    vote(axis + 0.02 * rnd.in_ball(1.), Eigen::Vector3d(rnd.uniform(-1, 1), rnd.uniform(-1, 1), 0.), 0.02 * rnd.uniform(-1, 1));
-  for(int k = 0; k < 400; ++k)
-    vote(true_omega + 0.01 * rnd.in_ball(1.), true_u + 0.01 * rnd.in_ball(1.), 0.);
+  for(int k = 0; k < 150000; ++k) { // one draw per statement: see sd_test::Random
+    const double s = rnd.uniform(-1, 1), y = rnd.uniform(-1, 1), x = rnd.uniform(-1, 1);
+    vote(axis + 0.02 * rnd.in_ball(1.), Eigen::Vector3d(x, y, 0.), 0.02 * s);
+  }
+  for(int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d du = rnd.in_ball(1.);
+    vote(true_omega + 0.01 * rnd.in_ball(1.), true_u + 0.01 * du, 0.);
+  }
   const SD::Adjoint_invariant_metric<> metric(1., 1., 1., 0.02);
   const auto seq = SD::cluster_transformations(cloud, SDP::number_of_seeds(200, SDP::metric(metric)));
   const auto par = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud, SDP::number_of_seeds(200, SDP::metric(metric)));
@@ -942,7 +952,8 @@ TEST(SurfaceIndex, NearFaceSeesTheSurfaceAcrossLongTriangles)
   const double bound = 0.01;
   sd_test::Random rnd(5);
   for(int k = 0; k < 200; ++k) {
-    const Eigen::Vector3d on(rnd.uniform(0., 1.), rnd.uniform(0., 1.), 0.);
+    const double y = rnd.uniform(0., 1.), x = rnd.uniform(0., 1.); // one draw per statement: see sd_test::Random
+    const Eigen::Vector3d on(x, y, 0.);
     const auto hit = surface.near_face(on, bound);
     ASSERT_LE(hit.first, bound) << "point " << on.transpose();
     ASSERT_FALSE(surface.beyond(on, bound)) << "point " << on.transpose(); // 11% with sqrt(area) as margin()

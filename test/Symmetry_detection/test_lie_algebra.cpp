@@ -48,12 +48,16 @@ std::vector<Matrix4d> sample_similarities(unsigned seed, int n_random, bool with
     if(!with_pi && a > M_PI - 1e-6)
       continue;
     for(double w : scales)
-      for(double t : translations)
-        out.push_back(sd_test::similarity(w, rnd.rotation(a), rnd.unit_vector() * t));
+      for(double t : translations) {
+        const Vector3d direction = rnd.unit_vector(); // one draw per statement: see sd_test::Random
+        out.push_back(sd_test::similarity(w, rnd.rotation(a), direction * t));
+      }
   }
-  for(int i = 0; i < n_random; ++i)
-    out.push_back(sd_test::similarity(std::exp(rnd.uniform(-std::log(1e3), std::log(1e3))), rnd.rotation(),
-                                      rnd.in_ball(1e3)));
+  for(int i = 0; i < n_random; ++i) {
+    const Vector3d t = rnd.in_ball(1e3);
+    const Matrix3d R = rnd.rotation();
+    out.push_back(sd_test::similarity(std::exp(rnd.uniform(-std::log(1e3), std::log(1e3))), R, t));
+  }
   return out;
 }
 
@@ -98,7 +102,8 @@ TEST(Sim3LogMap, LogOfExpIsIdentityMap)
   Random rnd(3);
   for(int i = 0; i < 3000; ++i) {
     Vector7 l;
-    l << rnd.unit_vector() * rnd.uniform(0, M_PI - 1e-6), rnd.in_ball(1e3), rnd.uniform(-7, 7);
+    const double angle = rnd.uniform(0, M_PI - 1e-6); // one draw per statement: see sd_test::Random
+    l << rnd.unit_vector() * angle, rnd.in_ball(1e3), rnd.uniform(-7, 7);
     ASSERT_LE((lie.log(lie.exp(l)) - l).norm(), 1e-9 * (1 + l.norm())) << l.transpose();
   }
 }
@@ -177,8 +182,9 @@ TEST(Sim3LogMap, PowersOfAScrewAreCollinear)
   for(int i = 0; i < 500; ++i) {
     // a screw (s = 0) and a dilating screw (s != 0) about a random axis.
     const double angle = rnd.uniform(0.01, 0.6);
-    const Matrix4d g = sd_test::similarity(i % 2 ? 1. : std::exp(rnd.uniform(-0.3, 0.3)),
-                                           rnd.rotation(angle), rnd.in_ball(10));
+    const Vector3d t = rnd.in_ball(10); // one draw per statement: see sd_test::Random
+    const Matrix3d R = rnd.rotation(angle);
+    const Matrix4d g = sd_test::similarity(i % 2 ? 1. : std::exp(rnd.uniform(-0.3, 0.3)), R, t);
     const Vector7 lg = lie.log(g);
     Matrix4d gk = Matrix4d::Identity();
     for(int k = 1; k * angle < M_PI - 1e-6; ++k) {
@@ -193,7 +199,8 @@ TEST(Sim3LogMap, RotationAboutOffsetAxis)
   // log of a rotation about an axis through c is (omega, c x omega, 0).
   Random rnd(8);
   for(int i = 0; i < 1000; ++i) {
-    const Vector3d omega = rnd.unit_vector() * rnd.uniform(0, M_PI - 1e-3);
+    const double angle = rnd.uniform(0, M_PI - 1e-3); // one draw per statement: see sd_test::Random
+    const Vector3d omega = rnd.unit_vector() * angle;
     const Vector3d c = rnd.in_ball(100);
     const Matrix3d R = SD::internal::so3_exp(omega);
     const Matrix4d a = sd_test::rigid(R, c - R * c);
@@ -210,7 +217,8 @@ TEST(Adjoint, ConjugationIsLinearInLogSpace)
   for(std::size_t i = 0; i < ts.size(); ++i) {
     // rigid frames (eq. 3), and similarity frames (u scales with lambda).
     const double lambda = i % 3 == 0 ? std::exp(rnd.uniform(-5, 5)) : 1.;
-    const Matrix4d f = sd_test::similarity(lambda, rnd.rotation(), rnd.in_ball(1e3) / lambda);
+    const Vector3d t = rnd.in_ball(1e3); // one draw per statement: see sd_test::Random
+    const Matrix4d f = sd_test::similarity(lambda, rnd.rotation(), t / lambda);
     const Vector7 lhs = lie.log(f * ts[i] * f.inverse());
     const Vector7 rhs = SD::adjoint(f, lie.log(ts[i]));
     ASSERT_LE((lhs - rhs).norm(), 1e-8 * (1 + rhs.norm())) << "case " << i;
@@ -220,7 +228,7 @@ TEST(Adjoint, ConjugationIsLinearInLogSpace)
 TEST(Adjoint, UniformScalingScalesU)
 {
   Random rnd(11);
-  const Vector7 l = lie.log(sd_test::similarity(1.3, rnd.rotation(), rnd.in_ball(5)));
+  const Vector7 l = lie.log(sd_test::random_similarity(rnd, 1.3, 5));
   const double lambda = 42.;
   Matrix4d f = Matrix4d::Identity();
   f.topLeftCorner<3, 3>() *= lambda;
@@ -280,7 +288,7 @@ TEST(AdjointInvariantMetric, PureTranslationsExactlyInvariantForAnyEpsilon)
   for(int i = 0; i < 1000; ++i) {
     Vector7 d;
     d << 0, 0, 0, rnd.in_ball(10), 0;
-    const Vector7 fd = SD::adjoint(sd_test::rigid(rnd.rotation(), rnd.in_ball(1e3)), d);
+    const Vector7 fd = SD::adjoint(sd_test::random_similarity(rnd, 1., 1e3), d);
     ASSERT_NEAR(metric.norm(fd), metric.norm(d), 1e-12 * metric.norm(d));
   }
   Vector7 d;
@@ -306,7 +314,7 @@ TEST(WeightedEuclideanMetric, IsNotInvariant)
   for(const Vector7& r : random_deltas(16, 2000, true)) {
     if(r.head<3>().norm() < 1e-2)
       continue;
-    const Vector7 rf = SD::adjoint(sd_test::rigid(rnd.rotation(), rnd.in_ball(100)), r);
+    const Vector7 rf = SD::adjoint(sd_test::random_similarity(rnd, 1., 100), r);
     changed += std::abs(euclidean.norm(rf) - euclidean.norm(r)) > 0.1 * euclidean.norm(r);
     ++total;
   }
@@ -489,7 +497,7 @@ TEST(OrbitDistance, InvariantUnderChangeOfFrame)
     } else {
       p << rnd.in_ball(2), rnd.in_ball(5), 0;
     }
-    const Matrix4d f = sd_test::rigid(rnd.rotation(), rnd.in_ball(100));
+    const Matrix4d f = sd_test::random_similarity(rnd, 1., 100);
     const Eigen::Matrix<double, 7, 7> ad = SD::adjoint_matrix(f);
     const SD::Orbit_projection a = metric.orbit_distance(p, G);
     const SD::Orbit_projection b = metric.orbit_distance(ad * p, ad * G);

@@ -162,7 +162,7 @@ TEST(DetectSymmetries, ThreeRigidCopiesUnderRandomSimilarities)
   sd_test::Random rnd(43);
   const double scales[] = {1e-3, 0.2, 1., 30., 1e3};
   for(double w : scales) {
-    const Eigen::Matrix4d F = sd_test::similarity(w, rnd.rotation(), rnd.in_ball(100. * 12.));
+    const Eigen::Matrix4d F = sd_test::random_similarity(rnd, w, 100. * 12.);
     const auto found = detect(sd_test::transformed(scene.mesh, F));
     expect_top_results_are(found, scene, F, 0.005);
     for(std::size_t k = 0; k < 3; ++k)
@@ -710,7 +710,7 @@ TEST(DetectSymmetries, NecklaceOfThirtyTwoLinksListsItsPairsUnderASimilarity)
     const sd_test::Scene clean = sd_test::necklace_scene(7, 32, kinds);
     ASSERT_EQ(clean.truth.size(), kinds == 1 ? 496u : 240u);
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(trial == 1 ? 30. : 0.05, rnd.rotation(), rnd.in_ball(100.));
+                                         : sd_test::random_similarity(rnd, trial == 1 ? 30. : 0.05, 100.);
     const sd_test::Scene scene = clean.transformed_by(F);
     const std::vector<sd_test::Symmetry> found = detect(scene.mesh, 1);
     const sd_test::Score score = sd_test::score(matrices_of(found), scene);
@@ -768,7 +768,7 @@ TEST(DetectSymmetries, RealGearFromCgalDataSet)
   sd_test::Random rnd(57);
   for(int trial = 0; trial < 2; ++trial) {
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(30., rnd.rotation(), rnd.in_ball(100.));
+                                         : sd_test::random_similarity(rnd, 30., 100.);
     const Eigen::Vector3d a = (F.topLeftCorner<3, 3>() * axis).normalized(), o = (F * c.homogeneous()).head<3>();
     const Mesh moved = sd_test::transformed(gear, F);
     const double diag = diagonal(moved);
@@ -1391,7 +1391,7 @@ void expect_brute_force_group_is_found(const Mesh& mesh, const std::string& name
   sd_test::Random rnd(61);
   for(int trial = 0; trial < 2; ++trial) {
     const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                         : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+                                         : sd_test::random_similarity(rnd, 0.01, 100., 100.);
     const Eigen::Matrix3d R = F.topLeftCorner<3, 3>() / std::cbrt(F.topLeftCorner<3, 3>().determinant());
     const Mesh moved = sd_test::transformed(mesh, F);
     std::vector<sd_test::Symmetry> found;
@@ -1523,7 +1523,7 @@ TEST(DetectSymmetries, CoarsePolytopesGetExactSymmetries)
     ASSERT_FALSE(mesh.is_empty());
     for(int trial = 0; trial < 2; ++trial) {
       const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                           : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+                                           : sd_test::random_similarity(rnd, 0.01, 100., 100.);
       const Mesh moved = sd_test::transformed(mesh, F);
       std::vector<Eigen::Vector3d> vertices;
       for(auto v : moved.vertices())
@@ -1591,7 +1591,7 @@ TEST(DetectSymmetries, SimilaritiesAreHeldAtTheirScale)
   for(const Mesh* mesh : {&patch, &copies.mesh}) {
     for(int trial = 0; trial < 2; ++trial) {
       const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                           : sd_test::similarity(rnd.uniform(0.1, 10.), rnd.rotation(), rnd.in_ball(100.));
+                                           : sd_test::random_similarity(rnd, 0.1, 10., 100.);
       const Mesh moved = sd_test::transformed(*mesh, F);
       std::vector<sd_test::Symmetry> found;
       SD::Detection_statistics stats;
@@ -1665,7 +1665,7 @@ TEST(DetectSymmetries, CopiesOfAFlatFacedPartAreFoundFromTheirCorners)
   ASSERT_EQ(clean.truth.size(), 9u); // 3 motions, 3 mirror planes, 3 mirrored motions
   sd_test::Random rnd(32);
   for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity() : sd_test::similarity(0.1, rnd.rotation(), rnd.in_ball(100.));
+    const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity() : sd_test::random_similarity(rnd, 0.1, 100.);
     const sd_test::Scene scene = clean.transformed_by(F);
     const sd_test::Score score = sd_test::score(matrices_of(detect(scene.mesh, 1)), scene);
     EXPECT_GE(score.found, 8u) << "trial " << trial << ": " << score.found << " of " << score.truths;
@@ -1687,7 +1687,7 @@ TEST(DetectSymmetries, SurfacesOfRevolutionHaveContinuousGroups)
   for(const auto& c : cases)
     for(int trial = 0; trial < 2; ++trial) {
       const Eigen::Matrix4d F = trial == 0 ? Eigen::Matrix4d::Identity()
-                                           : sd_test::similarity(rnd.uniform(0.01, 100.), rnd.rotation(), rnd.in_ball(100.));
+                                           : sd_test::random_similarity(rnd, 0.01, 100., 100.);
       const Mesh moved = sd_test::transformed(c.first, F);
       std::vector<sd_test::Symmetry> found;
       SD::Detection_statistics stats;

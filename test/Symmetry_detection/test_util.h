@@ -12,6 +12,11 @@ namespace sd_test {
 
 typedef Eigen::Matrix<double, 7, 1> Vector7;
 
+// Every draw is a statement of its own: the order in which a call's
+// arguments or an operator's operands are evaluated is unspecified, and GCC
+// (right to left) and Clang (left to right) differ, so one expression with
+// two draws made other scenes under each. The order kept is GCC's, which the
+// tests were written with.
 struct Random
 {
   std::mt19937_64 gen;
@@ -20,10 +25,14 @@ struct Random
   Eigen::Vector3d unit_vector()
   {
     std::normal_distribution<double> n;
-    Eigen::Vector3d v(n(gen), n(gen), n(gen));
-    return v.normalized();
+    const double z = n(gen), y = n(gen), x = n(gen);
+    return Eigen::Vector3d(x, y, z).normalized();
   }
-  Eigen::Vector3d in_ball(double r) { return unit_vector() * r * std::cbrt(uniform()); }
+  Eigen::Vector3d in_ball(double r)
+  {
+    const double radius = std::cbrt(uniform());
+    return unit_vector() * r * radius;
+  }
   // k coefficients uniform in [-range, range] (not Eigen's Random: it reads std::rand's global state).
   Eigen::VectorXd coefficients(int k, double range)
   {
@@ -46,13 +55,33 @@ inline Eigen::Matrix4d similarity(double w, const Eigen::Matrix3d& R, const Eige
 
 inline Eigen::Matrix4d rigid(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) { return similarity(1, R, t); }
 
+// A similarity of scale w with a random rotation and a translation within
+// `reach` (drawn first).
+inline Eigen::Matrix4d random_similarity(Random& rnd, double w, double reach)
+{
+  const Eigen::Vector3d t = rnd.in_ball(reach);
+  const Eigen::Matrix3d R = rnd.rotation();
+  return similarity(w, R, t);
+}
+
+// The same with a scale uniform in [w_min, w_max], drawn last.
+inline Eigen::Matrix4d random_similarity(Random& rnd, double w_min, double w_max, double reach)
+{
+  const Eigen::Vector3d t = rnd.in_ball(reach);
+  const Eigen::Matrix3d R = rnd.rotation();
+  return similarity(rnd.uniform(w_min, w_max), R, t);
+}
+
 // The placement of an invariance test's trial: the identity first, then
 // random similarities, of scale 10^u for u uniform in [-decades, decades],
 // a random rotation and a translation within `reach`.
 inline Eigen::Matrix4d trial_placement(Random& rnd, int trial, double decades, double reach)
 {
-  return trial == 0 ? Eigen::Matrix4d::Identity()
-                    : similarity(std::pow(10., rnd.uniform(-decades, decades)), rnd.rotation(), rnd.in_ball(reach));
+  if(trial == 0)
+    return Eigen::Matrix4d::Identity();
+  const Eigen::Vector3d t = rnd.in_ball(reach);
+  const Eigen::Matrix3d R = rnd.rotation();
+  return similarity(std::pow(10., rnd.uniform(-decades, decades)), R, t);
 }
 
 } // namespace sd_test

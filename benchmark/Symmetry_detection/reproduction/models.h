@@ -133,7 +133,7 @@ inline CGAL::Symmetry_detection::Transformation_cloud votes_of(
 // axis, a translation within `reach`.
 inline Eigen::Matrix4d random_motion(sd_test::Random& rnd, double reach)
 {
-  return sd_test::rigid(rnd.rotation(), rnd.in_ball(reach));
+  return sd_test::random_similarity(rnd, 1., reach);
 }
 
 } // namespace reproduction

@@ -56,13 +56,13 @@ inline std::vector<Orbit_scene> orbit_scenes()
   { // a row of 6 along a random direction
     const Eigen::Vector3d step = 2.6 * rnd.unit_vector();
     Orbit_scene s = copies_scene("row of 6 copies", sd_test::blob(23),
-                                 sd_test::powers(sd_test::translation(step), 6, sd_test::rigid(rnd.rotation(), rnd.in_ball(3))));
+                                 sd_test::powers(sd_test::translation(step), 6, sd_test::random_similarity(rnd, 1., 3)));
     for(int k = 1; k < 6; ++k)
       s.truth.push_back(sd_test::translation(k * step));
     out.push_back(s);
   }
   { // a vase about a random axis: the rotations by every 5 degrees
-    const Eigen::Matrix4d placement = sd_test::rigid(rnd.rotation(), rnd.in_ball(3));
+    const Eigen::Matrix4d placement = sd_test::random_similarity(rnd, 1., 3);
     Orbit_scene s{"vase (continuous rotation)", sd_test::transformed(sd_test::vase(), placement), {}, {}};
     s.parts.push_back(sd_test::points_of(s.mesh));
     const Eigen::Vector3d axis = placement.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ();

@@ -77,8 +77,10 @@ double mean_distance(const Space& space, const std::vector<Vector7>& logs, unsig
   std::mt19937_64 gen(seed);
   std::uniform_int_distribution<std::size_t> pick(0, logs.size() - 1);
   double sum = 0;
-  for(int k = 0; k < pairs; ++k)
-    sum += space.distance(logs[pick(gen)], logs[pick(gen)]);
+  for(int k = 0; k < pairs; ++k) {
+    const std::size_t b = pick(gen), a = pick(gen); // one draw per statement (GCC's order): see sd_test::Random
+    sum += space.distance(logs[a], logs[b]);
+  }
   return sum / pairs;
 }
 

@@ -707,8 +707,13 @@ double kernel_size(const Transformation_cloud& cloud, const Metric& metric, doub
   Random_generator rng(seed);
   double sum = 0;
   const std::size_t n_pairs = 4000;
-  for(std::size_t k = 0; k < n_pairs; ++k)
-    sum += std::sqrt(metric.inverse_aware_distance(votes[rng.index(votes.size())].log, votes[rng.index(votes.size())].log));
+  for(std::size_t k = 0; k < n_pairs; ++k) {
+    // one draw per statement: the order of a call's arguments is unspecified,
+    // and a metric need not be symmetric
+    const std::size_t a = rng.index(votes.size());
+    const std::size_t b = rng.index(votes.size());
+    sum += std::sqrt(metric.inverse_aware_distance(votes[a].log, votes[b].log));
+  }
   return ratio * sum / n_pairs;
 }
 
