@@ -3,7 +3,7 @@
 # UndefinedBehaviorSanitizer, float-cast-overflow included (GCC leaves it
 # out of `undefined`; Clang's has it) (-O1, in build-sanitize/, with Clang
 # when it configures a new one: it compiles these programs in about half
-# GCC's time, and the package then meets a second compiler) and runs them: any
+# GCC's time) and runs them: any
 # report aborts the program, which fails its test. The fuzz replay runs the
 # command-line program's input path (read_input.h: every reader, the checks,
 # the normal estimation) and every stage of the pipeline (detection, orbits,
