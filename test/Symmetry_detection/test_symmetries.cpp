@@ -1185,22 +1185,27 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   // The egg-shaped gear has its 17 turns and no element that reverses its
   // axis (before: D18h at half an edge, its equator a mirror at 2.8 times
   // the floor, and Dinfh at one edge). The mirrors through its axis that
-  // the detection keeps (see above) may be there.
-  for(double edges : {0.5, 1.})
-    for(const auto& result : groups_under_noise(sd_test::gear_scene(18), edges, 110)) {
+  // the detection keeps (see above) may be there. At one edge, three draws
+  // of the noise and placement: under seeds 10 and 11 it was Cinfv, with
+  // 0 and 20 elements (its rotations, refined, all slid along the axis by a
+  // fraction of the noise and were no candidates; a noisy 80 degrees was
+  // snapped to 7 / 32 of a turn).
+  const std::pair<double, unsigned> draws[] = {{0.5, 110}, {1., 110}, {1., 10}, {1., 11}};
+  for(const auto& [edges, seed] : draws)
+    for(const auto& result : groups_under_noise(sd_test::gear_scene(18), edges, seed)) {
       const sd_test::Symmetry_group& group = result.first;
       const Eigen::Matrix3d L = result.second.topLeftCorner<3, 3>();
       const Eigen::Vector3d axis = (L * Eigen::Vector3d::UnitZ()).normalized();
-      EXPECT_FALSE(group.is_continuous()) << edges << " edges";
+      EXPECT_FALSE(group.is_continuous()) << edges << " edges, seed " << seed;
       std::vector<char> turns(18, 0);
       for(const sd_test::Symmetry_group::Element& e : group.elements()) {
         const Eigen::Matrix3d Q = e.matrix().topLeftCorner<3, 3>();
-        EXPECT_GT((Q * axis).dot(axis), 0.999) << edges << " edges, " << group.name();
+        EXPECT_GT((Q * axis).dot(axis), 0.999) << edges << " edges, seed " << seed << ", " << group.name();
         for(int k = 1; k < 18; ++k)
           if((Q - Eigen::AngleAxisd(2 * M_PI * k / 18, axis).toRotationMatrix()).norm() < 0.05)
             turns[k] = 1;
       }
-      EXPECT_EQ(std::count(turns.begin(), turns.end(), 1), 17) << edges << " edges, " << group.name();
+      EXPECT_EQ(std::count(turns.begin(), turns.end(), 1), 17) << edges << " edges, seed " << seed << ", " << group.name();
     }
 }
 

@@ -30,14 +30,22 @@ namespace Symmetry_detection {
 namespace internal {
 
 // The symmetries that may belong to the point group of the whole input:
-// isometries with a fixed point whose region covers `global_area` of it.
-inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry_record>& symmetries, double global_area)
+// isometries with a fixed point whose region covers `global_area` of it,
+// screws and glide reflections that slide by less than `tolerance` among
+// them (a noisy gear's rotations, refined, may slide along the axis by a
+// fraction of the noise: at 1 mean edge, all of them had, and the group was
+// taken from the principal axes alone).
+inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry_record>& symmetries, double global_area,
+                                                  double tolerance)
 {
   std::vector<std::size_t> candidates;
   for(std::size_t k = 0; k < symmetries.size(); ++k) {
     const Symmetry_record& s = symmetries[k];
+    const bool slight_slide = (s.kind == Symmetry_kind::screw || s.kind == Symmetry_kind::glide_reflection) &&
+                              s.vector.norm() < tolerance;
     const bool point_fixing = s.kind == Symmetry_kind::rotation || s.kind == Symmetry_kind::reflection ||
-                              s.kind == Symmetry_kind::rotoreflection || s.kind == Symmetry_kind::point_reflection;
+                              s.kind == Symmetry_kind::rotoreflection || s.kind == Symmetry_kind::point_reflection ||
+                              slight_slide;
     if(point_fixing && s.area_rel >= global_area)
       candidates.push_back(k);
   }
@@ -519,6 +527,30 @@ Eigen::Matrix3d refined(const Group_context<Surface>& context, const Eigen::Matr
   return nearest_orthogonal(R.topLeftCorner<3, 3>());
 }
 
+// Q (about c) with its angle snapped to a 2 pi k / n (`snapped_angles()`),
+// or Q if none is near. Of several, the one that maps the coarse probes
+// with the least error, or a lower n within 10% of it. The first n within
+// reach took a noisy 80 degrees (79.26, voted on an 18-tooth gear at 1 mean
+// edge of noise) for 7 / 32 of a turn, and a group of that order followed.
+// Under noise that sets the tolerance, a measured angle may be 0.02 rad
+// off, 0.01 otherwise.
+template <class Surface>
+Eigen::Matrix3d snapped(const Group_context<Surface>& context, const Eigen::Matrix3d& Q, const Eigen::Vector3d& c)
+{
+  const std::vector<Eigen::Matrix3d> options = snapped_angles(Q, context.has_error_limit() ? 0.02 : 0.01);
+  if(options.size() < 2)
+    return options.empty() ? Q : options.front();
+  std::vector<double> error(options.size(), 0.);
+  for(std::size_t i = 0; i < options.size(); ++i)
+    for(std::size_t f : context.coarse_probes)
+      error[i] += context.capped_error(about_point(options[i], c), f);
+  const double best = *std::min_element(error.begin(), error.end());
+  std::size_t pick = 0;
+  while(error[pick] > 1.1 * best)
+    ++pick;
+  return options[pick];
+}
+
 template <class Surface>
 Generated_group generate_group(const Group_context<Surface>& context, const std::vector<Eigen::Matrix3d>& offered,
                                const Eigen::Vector3d& c)
@@ -552,7 +584,10 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
   for(std::size_t i : order) {
     if(score[i] < context.global_area)
       continue;
-    const Eigen::Matrix3d Q = snap_angle(offered[best_like(offered[i])]);
+    const Eigen::Matrix3d& measured = offered[best_like(offered[i])];
+    if(contains(group.elements, measured)) // (before the cost of snapping it)
+      continue;
+    const Eigen::Matrix3d Q = snapped(context, measured, c);
     if(contains(group.elements, Q))
       continue;
     std::vector<Eigen::Matrix3d> trial = group.elements, trial_generators = group.generators;
@@ -642,7 +677,7 @@ Group_record find_symmetry_group(const Surface& surface, std::vector<Symmetry_re
   context.progress = &progress;
   const std::size_t given = symmetries.size();
   Group_record group;
-  const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area);
+  const std::vector<std::size_t> candidates = global_candidates(symmetries, global_area, statistics.tolerance);
   if(statistics.noise_sets_tolerance)
     context.error_limit = 1.4 * noise_floor(context, symmetries, candidates);
   // A symmetry of the whole surface fixes its area centroid: the group is
@@ -727,7 +762,9 @@ symmetries, completes it by composition, and names it.
 
 The candidates are the detected rotations, reflections, rotoreflections and
 point reflections whose region covers at least `global_area_ratio` of the
-surface. A symmetry of the whole surface fixes its area centroid, so the
+surface, and the screws and glide reflections among those that slide by
+less than the tolerance (a noisy gear's refined rotations may slide along
+its axis by a fraction of the noise). A symmetry of the whole surface fixes its area centroid, so the
 group is generated about it, from the candidates that fix it within the
 detection's tolerance; if the point the candidates fix (least squares, a
 candidate that misses it by more than the tolerance dropped) is elsewhere,
@@ -741,8 +778,12 @@ eigenvalues are tried as mirror normals and 2-fold axes (and as axes of
 orders 3 to 12 when the two other eigenvalues are equal, and then the
 mirror normals and 2-fold axes in their plane, searched in steps of 0.1
 degree), and so is the inversion. The candidates' linear parts are made orthogonal
-and their angles snapped to the nearest
-\f$ 2\pi k / n \f$ (\f$ n \le 60 \f$) when within 0.01 rad. Taken by
+and their angles snapped to a
+\f$ 2\pi k / n \f$ (\f$ n \le 60 \f$) within 0.01 rad (0.02 under noise
+that sets the tolerance): of several, the one that maps the surface with the
+least mean distance, or one of lower \f$ n \f$ within 10% of it (the lowest
+\f$ n \f$ within reach would take a noisy 80 degrees, measured as 79.26,
+for 7/32 of a turn). Taken by
 decreasing area mapped (then votes), a candidate joins the generators if the group they
 generate is finite (at most 240 elements; two elements are the same within
 0.1 in Frobenius norm) and every new element of it maps at least

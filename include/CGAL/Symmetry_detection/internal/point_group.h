@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -42,22 +43,26 @@ inline Eigen::Matrix3d nearest_orthogonal(const Eigen::Matrix3d& L)
 }
 
 // Q with its rotation angle (that of Q or of -Q, whichever is proper) set to
-// the nearest 2 pi k / n, n <= 60, when within 0.01 rad of it: the powers of
-// a measured generator then close the group instead of drifting.
-inline Eigen::Matrix3d snap_angle(const Eigen::Matrix3d& Q)
+// each 2 pi k / n, n <= 60, within `max_angle` of it, by n (distinct
+// angles; none if there is no such angle): the powers of a measured
+// generator then close the group instead of drifting.
+inline std::vector<Eigen::Matrix3d> snapped_angles(const Eigen::Matrix3d& Q, double max_angle)
 {
   const bool proper = Q.determinant() > 0;
   const Eigen::AngleAxisd rotation(Eigen::Matrix3d(proper ? Q : Eigen::Matrix3d(-Q)));
   const double angle = rotation.angle();
+  std::vector<double> angles;
+  std::vector<Eigen::Matrix3d> out;
   for(int n = 1; n <= 60; ++n) {
-    const double k = std::round(angle * n / (2 * CGAL_PI));
-    const double snapped = 2 * CGAL_PI * k / n;
-    if(std::abs(angle - snapped) < 0.01) {
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(snapped, rotation.axis()).toRotationMatrix();
-      return proper ? R : Eigen::Matrix3d(-R);
-    }
+    const double snapped = 2 * CGAL_PI * std::round(angle * n / (2 * CGAL_PI)) / n;
+    if(std::abs(angle - snapped) >= max_angle ||
+       std::any_of(angles.begin(), angles.end(), [&](double a) { return std::abs(a - snapped) < 1e-12; }))
+      continue;
+    angles.push_back(snapped);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(snapped, rotation.axis()).toRotationMatrix();
+    out.push_back(proper ? R : Eigen::Matrix3d(-R));
   }
-  return Q;
+  return out;
 }
 
 // Closes `elements` (a group, or the identity) under products with
