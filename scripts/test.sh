@@ -8,7 +8,7 @@
 # what both take together.
 #
 # A new build/ is configured with Clang: it compiles the suite in about 10
-# minutes, GCC in about 18, and CI's time is bounded. The consumer project,
+# minutes, GCC in 15 to 19, and CI's time is bounded. The consumer project,
 # which builds an application against the installed package, is configured
 # by CTest with the system's default compiler (GCC on Debian), so both
 # compilers compile the package. (An existing build/ keeps its compiler; the

@@ -1188,8 +1188,8 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   // the detection keeps (see above) may be there. At one edge, three draws
   // of the noise and placement: under seeds 10 and 11 it was Cinfv, with
   // 0 and 20 elements (its rotations, refined, all slid along the axis by a
-  // fraction of the noise and were no candidates; a noisy 80 degrees was
-  // snapped to 7 / 32 of a turn).
+  // fraction of the noise and were no candidates; 76.50 and 41.30 degrees
+  // were snapped to 7/33 and 3/26 of a turn).
   const std::pair<double, unsigned> draws[] = {{0.5, 110}, {1., 110}, {1., 10}, {1., 11}};
   for(const auto& [edges, seed] : draws)
     for(const auto& result : groups_under_noise(sd_test::gear_scene(18), edges, seed)) {

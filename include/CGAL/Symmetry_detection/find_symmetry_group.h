@@ -31,10 +31,10 @@ namespace internal {
 
 // The symmetries that may belong to the point group of the whole input:
 // isometries with a fixed point whose region covers `global_area` of it,
-// screws and glide reflections that slide by less than `tolerance` among
-// them (a noisy gear's rotations, refined, may slide along the axis by a
-// fraction of the noise: at 1 mean edge, all of them had, and the group was
-// taken from the principal axes alone).
+// the screws and glide reflections that slide by less than `tolerance`
+// included (a noisy gear's refined rotations may slide along its axis by a
+// fraction of the noise: on one draw of an 18-tooth gear at 1 mean edge, all
+// of them did, and the group was taken from the inertia axes alone).
 inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry_record>& symmetries, double global_area,
                                                   double tolerance)
 {
@@ -529,11 +529,12 @@ Eigen::Matrix3d refined(const Group_context<Surface>& context, const Eigen::Matr
 
 // Q (about c) with its angle snapped to a 2 pi k / n (`snapped_angles()`),
 // or Q if none is near. Of several, the one that maps the coarse probes
-// with the least error, or a lower n within 10% of it. The first n within
-// reach took a noisy 80 degrees (79.26, voted on an 18-tooth gear at 1 mean
-// edge of noise) for 7 / 32 of a turn, and a group of that order followed.
-// Under noise that sets the tolerance, a measured angle may be 0.02 rad
-// off, 0.01 otherwise.
+// with the least error, or a lower n within 10% of it: the lowest n within
+// reach need not be the turn. On an 18-tooth gear at 1 mean edge of noise
+// it took a measured 76.50 and 41.30 degrees for 7/33 and 3/26 of a turn,
+// and the group was named Cinfv. Noisy angles may be more than 0.01 rad
+// off (that gear's 20 degrees measured 18.72), so under noise that sets the
+// tolerance the reach is 0.02 rad.
 template <class Surface>
 Eigen::Matrix3d snapped(const Group_context<Surface>& context, const Eigen::Matrix3d& Q, const Eigen::Vector3d& c)
 {
@@ -782,8 +783,8 @@ and their angles snapped to a
 \f$ 2\pi k / n \f$ (\f$ n \le 60 \f$) within 0.01 rad (0.02 under noise
 that sets the tolerance): of several, the one that maps the surface with the
 least mean distance, or one of lower \f$ n \f$ within 10% of it (the lowest
-\f$ n \f$ within reach would take a noisy 80 degrees, measured as 79.26,
-for 7/32 of a turn). Taken by
+\f$ n \f$ within reach took a noisy gear's 76.50 and 41.30 degrees for 7/33
+and 3/26 of a turn). Taken by
 decreasing area mapped (then votes), a candidate joins the generators if the group they
 generate is finite (at most 240 elements; two elements are the same within
 0.1 in Frobenius norm) and every new element of it maps at least
