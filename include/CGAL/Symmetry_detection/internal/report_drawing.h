@@ -19,7 +19,6 @@
 #include <numeric>
 #include <ostream>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace CGAL {
