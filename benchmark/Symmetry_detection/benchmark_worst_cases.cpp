@@ -61,13 +61,12 @@ Mesh open_cylinder(int nu, int nv)
   return m;
 }
 
-// A vector of three draws of `d`, one per statement, so that every compiler
-// draws the same (the order of a call's arguments is unspecified).
+// A vector of three draws of `d` (sd_test::random_vector(): the same under every compiler).
 template <class Distribution>
 K::Vector_3 random_vector(Distribution& d, std::mt19937& rng)
 {
-  const double z = d(rng), y = d(rng), x = d(rng);
-  return K::Vector_3(x, y, z);
+  const Eigen::Vector3d v = sd_test::random_vector(d, rng);
+  return K::Vector_3(v.x(), v.y(), v.z());
 }
 
 // n random triangles in the unit cube, each of its own three vertices

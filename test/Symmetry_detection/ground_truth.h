@@ -57,8 +57,8 @@ inline Mesh with_noise(const Mesh& m, double edges, unsigned seed)
   std::normal_distribution<double> normal(0., edges * mean_edge_length(m));
   for(auto v : out.vertices()) {
     const K::Point_3& p = out.point(v);
-    const double dz = normal(gen), dy = normal(gen), dx = normal(gen); // one draw per statement: see sd_test::Random
-    out.point(v) = K::Point_3(p.x() + dx, p.y() + dy, p.z() + dz);
+    const Eigen::Vector3d d = random_vector(normal, gen);
+    out.point(v) = K::Point_3(p.x() + d.x(), p.y() + d.y(), p.z() + d.z());
   }
   return out;
 }

@@ -6,6 +6,8 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
+#include "test_util.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -104,8 +106,7 @@ inline Mesh blob(unsigned seed, int nu = 128, int nv = 64, int n_bumps = 20)
   std::vector<std::pair<Eigen::Vector3d, double> > bumps;
   for(int k = 0; k < n_bumps; ++k) {
     const double h = uniform(gen) * (k % 2 ? 1. : -0.6); // one draw per statement: see sd_test::Random
-    const double z = normal(gen), y = normal(gen), x = normal(gen);
-    bumps.emplace_back(Eigen::Vector3d(x, y, z).normalized(), h);
+    bumps.emplace_back(random_vector(normal, gen).normalized(), h);
   }
   return bumped_sphere(bumps, nu, nv);
 }
@@ -121,8 +122,7 @@ inline Mesh bilateral_blob(unsigned seed)
   std::uniform_real_distribution<double> uniform(0.1, 0.3);
   std::vector<std::pair<Eigen::Vector3d, double> > bumps;
   for(int k = 0; k < 10; ++k) {
-    const double z = normal(gen), y = normal(gen), x = normal(gen); // one draw per statement: see sd_test::Random
-    const Eigen::Vector3d b = Eigen::Vector3d(x, y, z).normalized();
+    const Eigen::Vector3d b = random_vector(normal, gen).normalized();
     const double h = uniform(gen) * (k % 2 ? 1. : -0.6);
     bumps.emplace_back(b, h);
     bumps.emplace_back(Eigen::Vector3d(b.x(), b.y(), -b.z()), h);

@@ -17,6 +17,15 @@ typedef Eigen::Matrix<double, 7, 1> Vector7;
 // (right to left) and Clang (left to right) differ, so one expression with
 // two draws made other scenes under each. The order kept is GCC's, which the
 // tests were written with.
+// A vector of three draws of `d` from `gen`, drawn z first (GCC's order of
+// the arguments of Vector3d(d(gen), d(gen), d(gen))).
+template <class Distribution, class Engine>
+Eigen::Vector3d random_vector(Distribution& d, Engine& gen)
+{
+  const double z = d(gen), y = d(gen), x = d(gen);
+  return Eigen::Vector3d(x, y, z);
+}
+
 struct Random
 {
   std::mt19937_64 gen;
@@ -25,8 +34,7 @@ struct Random
   Eigen::Vector3d unit_vector()
   {
     std::normal_distribution<double> n;
-    const double z = n(gen), y = n(gen), x = n(gen);
-    return Eigen::Vector3d(x, y, z).normalized();
+    return random_vector(n, gen).normalized();
   }
   Eigen::Vector3d in_ball(double r)
   {
