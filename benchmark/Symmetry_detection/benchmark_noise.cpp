@@ -81,9 +81,11 @@ int main(int argc, char** argv)
         matrices.push_back(s.matrix());
       const sd_test::Score score = sd_test::score(matrices, scene);
       const std::size_t detected = found.size();
+      // (the group may also make detected symmetries exact: all are scored again)
       const sd_test::Symmetry_group group = SD::find_symmetry_group<Par>(scene.mesh, found, stats);
-      for(std::size_t k = detected; k < found.size(); ++k)
-        matrices.push_back(found[k].matrix());
+      matrices.clear();
+      for(const sd_test::Symmetry& s : found)
+        matrices.push_back(s.matrix());
       const sd_test::Score completed = sd_test::score(matrices, scene);
       double scan_ms = 0;
       const sd_test::Score scan = score_as_scan(scene, scan_ms);

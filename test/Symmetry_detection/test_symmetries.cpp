@@ -1139,22 +1139,39 @@ TEST(DetectSymmetriesUnderNoise, GearAtHalfAndOneEdge)
 namespace {
 
 // The point groups of the scene with `edges` mean edge lengths of noise in
-// the placements of noise_trials(), each with its similarity.
-std::vector<std::pair<sd_test::Symmetry_group, Eigen::Matrix4d>> groups_under_noise(const sd_test::Scene& clean, double edges,
-                                                                               unsigned seed)
+// the placements of noise_trials(), each with its similarity and scene,
+// and the symmetries once the group is found.
+struct Group_under_noise
+{
+  sd_test::Symmetry_group group;
+  Eigen::Matrix4d placement;
+  sd_test::Scene scene;
+  std::vector<sd_test::Symmetry> symmetries;
+};
+
+std::vector<Group_under_noise> groups_under_noise(const sd_test::Scene& clean, double edges, unsigned seed)
 {
   const sd_test::Scene noisy = clean.with_noise(edges, seed);
   sd_test::Random rnd(seed);
-  std::vector<std::pair<sd_test::Symmetry_group, Eigen::Matrix4d>> out;
+  std::vector<Group_under_noise> out;
   for(int trial : noise_trials()) {
     const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100.);
-    const sd_test::Scene scene = noisy.transformed_by(F);
-    std::vector<sd_test::Symmetry> found;
+    Group_under_noise result{sd_test::Symmetry_group(), F, noisy.transformed_by(F), {}};
     SD::Detection_statistics stats;
-    SD::detect_symmetries<Par>(scene.mesh, std::back_inserter(found), SDP::statistics(&stats));
-    out.emplace_back(SD::find_symmetry_group<Par>(scene.mesh, found, stats), F);
+    SD::detect_symmetries<Par>(result.scene.mesh, std::back_inserter(result.symmetries), SDP::statistics(&stats));
+    result.group = SD::find_symmetry_group<Par>(result.scene.mesh, result.symmetries, stats);
+    out.push_back(std::move(result));
   }
   return out;
+}
+
+// whether any of the symmetries is a screw or a glide reflection
+bool has_slides(const std::vector<sd_test::Symmetry>& symmetries)
+{
+  for(const sd_test::Symmetry& s : symmetries)
+    if(s.kind() == SD::Symmetry_kind::screw || s.kind() == SD::Symmetry_kind::glide_reflection)
+      return true;
+  return false;
 }
 
 } // namespace
@@ -1168,8 +1185,15 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   // elements to the detection's noise floor: it was C8v, its mirrors
   // mapping 78% at 5.5 times the rotations' RMS error.
   for(double edges : {0., 0.5})
-    for(const auto& result : groups_under_noise(sd_test::ring_scene(48, 8), edges, 105))
-      EXPECT_EQ(result.first.name(), "C8") << edges << " edges";
+    for(const Group_under_noise& result : groups_under_noise(sd_test::ring_scene(48, 8), edges, 105))
+      EXPECT_EQ(result.group.name(), "C8") << edges << " edges";
+  // A mirror pair is Cs, with no slide: at one edge it was C2v, beside a
+  // glide reflection, its mirror read at the origin (far away) and not at
+  // its region, which the group then took for another element.
+  for(const Group_under_noise& result : groups_under_noise(sd_test::mirror_scene(46), 1., 3)) {
+    EXPECT_EQ(result.group.name(), "Cs");
+    EXPECT_FALSE(has_slides(result.symmetries));
+  }
   {
     // the probes follow `random_seed`; the group does not depend on it
     const Mesh ring = sd_test::ring_scene(48, 8).mesh;
@@ -1189,12 +1213,20 @@ TEST(DetectSymmetriesUnderNoise, GroupsOfRingAndGearHoldOnlyTheirElements)
   // of the noise and placement: under seeds 10 and 11 it was Cinfv, with
   // 0 and 20 elements (its rotations, refined, all slid along the axis by a
   // fraction of the noise and were no candidates; 76.50 and 41.30 degrees
-  // were snapped to 7/33 and 3/26 of a turn).
+  // were snapped to 7/33 and 3/26 of a turn). Its symmetries, made exact
+  // by the group, are its 9 distinct turns within 1% of the diagonal (a
+  // voted one was 1.02% off), and none slides: read at the origin, every
+  // rotation was a screw and most mirrors glide reflections.
   const std::pair<double, unsigned> draws[] = {{0.5, 110}, {1., 110}, {1., 10}, {1., 11}};
   for(const auto& [edges, seed] : draws)
-    for(const auto& result : groups_under_noise(sd_test::gear_scene(18), edges, seed)) {
-      const sd_test::Symmetry_group& group = result.first;
-      const Eigen::Matrix3d L = result.second.topLeftCorner<3, 3>();
+    for(const Group_under_noise& result : groups_under_noise(sd_test::gear_scene(18), edges, seed)) {
+      const sd_test::Symmetry_group& group = result.group;
+      EXPECT_FALSE(has_slides(result.symmetries)) << edges << " edges, seed " << seed;
+      std::vector<Eigen::Matrix4d> matrices;
+      for(const sd_test::Symmetry& s : result.symmetries)
+        matrices.push_back(s.matrix());
+      EXPECT_EQ(sd_test::score(matrices, result.scene).found, 9u) << edges << " edges, seed " << seed;
+      const Eigen::Matrix3d L = result.placement.topLeftCorner<3, 3>();
       const Eigen::Vector3d axis = (L * Eigen::Vector3d::UnitZ()).normalized();
       EXPECT_FALSE(group.is_continuous()) << edges << " edges, seed " << seed;
       std::vector<char> turns(18, 0);

@@ -285,16 +285,18 @@ struct Group_context
 };
 
 // The index of the symmetry that is T (or its inverse, `inverse`), or
-// `symmetries.size()`: of the same kind, and the same within twice the
-// tolerance on average over the probes, as the detection merges duplicates.
+// `symmetries.size()`: of the same kind (T classified at `center`), and the
+// same within twice the tolerance on average over the probes, as the
+// detection merges duplicates; `apart`: that average.
 template <class Surface>
 std::size_t matching_symmetry(const Group_context<Surface>& context, const std::vector<Symmetry_record>& symmetries,
-                              const Eigen::Matrix4d& T, double scale, bool& inverse)
+                              const Eigen::Matrix4d& T, double scale, const Eigen::Vector3d& center,
+                              bool& inverse, double& apart)
 {
   const Eigen::Matrix4d T_inv = T.inverse();
   Symmetry_record kind_of_T;
   kind_of_T.matrix = T;
-  classify(kind_of_T, scale);
+  classify(kind_of_T, scale, center);
   const std::size_t stride = (std::max<std::size_t>)(1, context.probes.size() / 200);
   for(std::size_t k = 0; k < symmetries.size(); ++k) {
     const Eigen::Matrix4d& A = symmetries[k].matrix;
@@ -309,6 +311,7 @@ std::size_t matching_symmetry(const Group_context<Surface>& context, const std::
     }
     if((std::min)(d, d_inv) < 2. * context.tolerance * n) {
       inverse = d_inv < d;
+      apart = (std::min)(d, d_inv) / static_cast<double>(n);
       return k;
     }
   }
@@ -339,13 +342,14 @@ Symmetry_record composed_symmetry(const Group_context<Surface>& context, const E
       s.region_faces.push_back(f);
   s.region_area = area_of(surface, s.region_faces);
   s.area_rel = s.region_area / surface.total_area();
-  const std::vector<double> errors = distances(surface, T, region_points(surface, s.region_faces));
+  const std::vector<Eigen::Vector3d> points = region_points(surface, s.region_faces);
+  const std::vector<double> errors = distances(surface, T, points);
   double sum = 0;
   for(double e : errors)
     sum += e * e;
   s.rms_error = errors.empty() ? 0. : std::sqrt(sum / errors.size());
   s.rms_error_rel = statistics.bbox_diagonal > 0 ? s.rms_error / statistics.bbox_diagonal : 0.;
-  classify(s, statistics.scale);
+  classify(s, statistics.scale, mean_point(points));
   const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
   s.log = Sim3_log_map<>().log(improper ? Eigen::Matrix4d(statistics.reference_reflection * T) : T);
   return s;
@@ -634,6 +638,36 @@ Generated_group generate_group(const Group_context<Surface>& context, const std:
   return generate_group(context, offered, c);
 }
 
+// Whether the symmetry of index k is among those `exact` replaces.
+inline bool snapped(const std::vector<std::pair<std::size_t, Symmetry_record> >& exact, std::size_t k)
+{
+  for(const auto& entry : exact)
+    if(entry.first == k)
+      return true;
+  return false;
+}
+
+// The detected symmetry s as the element of the group it is (or the
+// inverse of it), measured as a composed element is, with the votes of s
+// (taken when they move the probes by over a tenth of the tolerance apart:
+// less changes nothing a person or a score at 1% of the diagonal sees):
+// the element is exact (a fraction of a turn, about axes that the whole
+// group fixes, averaged over it), while the refinement of s under noise
+// keeps the noise's error (a gear under 1 mean edge of noise: a rotation by
+// 79.26 degrees for 80, 1.02% of the diagonal off; the probes' mean error
+// of the element within 1.24 times that of the voted one, for each of its
+// 25 rotations and reflections found).
+template <class ConcurrencyTag, class Surface>
+Symmetry_record as_element(const Group_context<Surface>& context, const Symmetry_record& s,
+                           const Group_record::Element& element, const Detection_statistics& statistics)
+{
+  Symmetry_record exact = composed_symmetry<ConcurrencyTag>(
+      context, element.inverse ? Eigen::Matrix4d(element.matrix.inverse()) : element.matrix, statistics);
+  exact.votes = s.votes;
+  exact.composed = s.composed;
+  return exact;
+}
+
 // The lowest mapping error of the candidates (infinite if there is none).
 template <class Surface>
 double noise_floor(const Group_context<Surface>& context, const std::vector<Symmetry_record>& symmetries,
@@ -666,11 +700,12 @@ double global_area_ratio(const Detection_statistics& statistics, const NamedPara
 }
 
 // (once `progress` says the work is cancelled: `C1` with no element, and
-// `symmetries` as given)
+// `symmetries` as given; `replaced`: the indices of the given symmetries
+// that became their elements, `as_element()`)
 template <class ConcurrencyTag, class Surface>
 Group_record find_symmetry_group(const Surface& surface, std::vector<Symmetry_record>& symmetries,
                                    const Detection_statistics& statistics, double global_area, unsigned int seed,
-                                   Progress& progress)
+                                   Progress& progress, std::vector<std::size_t>& replaced)
 {
   if(progress.cancelled()) // (`surface` may be incomplete)
     return Group_record();
@@ -709,15 +744,21 @@ Group_record find_symmetry_group(const Surface& surface, std::vector<Symmetry_re
   // inverse); those no vote found become symmetries of their own, unless
   // the group is continuous (its finite part found is arbitrary)
   std::vector<std::size_t> symmetry_of(elements.size(), symmetries.size());
+  std::vector<std::pair<std::size_t, Symmetry_record> > exact; // detected symmetries as their elements
   for(std::size_t e = 1; e < elements.size(); ++e) {
     Group_record::Element element;
     element.matrix = about_point(elements[e], group.center);
-    element.symmetry = matching_symmetry(context, symmetries, element.matrix, statistics.scale, element.inverse);
+    double apart = 0;
+    element.symmetry = matching_symmetry(context, symmetries, element.matrix, statistics.scale, group.center,
+                                         element.inverse, apart);
     if(element.symmetry == symmetries.size()) {
       if(group.continuous)
         continue;
       symmetries.push_back(composed_symmetry<ConcurrencyTag>(context, element.matrix, statistics));
-    }
+    } else if(!group.continuous && element.symmetry < given && apart > 0.1 * context.tolerance &&
+              !snapped(exact, element.symmetry))
+      exact.emplace_back(element.symmetry, as_element<ConcurrencyTag>(context, symmetries[element.symmetry], element,
+                                                                      statistics));
     symmetry_of[e] = element.symmetry;
     group.elements.push_back(element);
   }
@@ -729,6 +770,10 @@ Group_record find_symmetry_group(const Surface& surface, std::vector<Symmetry_re
   if(!progress.report(1.)) {
     symmetries.erase(symmetries.begin() + static_cast<std::ptrdiff_t>(given), symmetries.end());
     return Group_record();
+  }
+  for(auto& [k, s] : exact) {
+    symmetries[k] = std::move(s);
+    replaced.push_back(k);
   }
   return group;
 }
@@ -743,10 +788,15 @@ Symmetry_group<GeomTraits> find_symmetry_group(const Surface& surface,
 {
   std::vector<Symmetry_record> records = records_of(symmetries);
   const std::size_t given = records.size();
-  Group_record group = find_symmetry_group<ConcurrencyTag>(surface, records, statistics, global_area, seed, progress);
+  std::vector<std::size_t> replaced;
+  Group_record group =
+      find_symmetry_group<ConcurrencyTag>(surface, records, statistics, global_area, seed, progress, replaced);
   const std::shared_ptr<const Detection_statistics> detection =
       symmetries.empty() ? std::make_shared<const Detection_statistics>(statistics)
                          : Symmetry_access::detection(symmetries.front());
+  for(std::size_t k : replaced)
+    symmetries[k] = Symmetry_access::make<GeomTraits, FaceDescriptor>(std::move(records[k]), element,
+                                                                      Symmetry_access::detection(symmetries[k]));
   for(std::size_t k = given; k < records.size(); ++k)
     symmetries.push_back(Symmetry_access::make<GeomTraits, FaceDescriptor>(std::move(records[k]), element, detection));
   return Symmetry_group<GeomTraits>(std::move(group));
@@ -817,7 +867,14 @@ is appended to `symmetries`, with `Symmetry::is_composed()` true (found by no
 vote: a composition or a principal axis), no votes, and
 the faces it maps onto the surface as its region (except for a
 continuous group, whose finite part found is arbitrary: only its
-elements among `symmetries` are listed).
+elements among `symmetries` are listed). Each element that is among
+`symmetries` (it or its inverse) replaces the symmetry it is, when the
+two move the probes by over a tenth of the tolerance apart on average:
+the symmetry's matrix, kind and region become those of the exact element
+(measured as a composed one), and it keeps its votes (under noise a
+refined symmetry keeps an error of the noise's size: a gear under 1 mean
+edge of noise had its rotation by 80 degrees voted at 79.26, 1.02% of the
+diagonal off). Not for a continuous group.
 
 The name is the Schoenflies symbol of the group (`C1`, `Cs`, `Ci`, `Cn`,
 `Cnv`, `Cnh`, `S2n`, `Dn`, `Dnh`, `Dnd`, `T`, `Td`, `Th`, `O`, `Oh`,
@@ -838,7 +895,7 @@ surface if any does), since the finite part may have no room for them.
 \tparam GeomTraits, FaceDescriptor those of the symmetries (`detect_symmetries()` on `mesh`)
 
 \param mesh the input of `detect_symmetries()`
-\param symmetries its output, in its order; the composed elements are appended
+\param symmetries its output, in its order; the composed elements are appended, and those it holds are made exact
 \param statistics what `detect_symmetries()` measured (tolerance, noise level, scale)
 \param np optional named parameters among:
 \cgalNamedParamsBegin
@@ -903,7 +960,7 @@ detected symmetries: as `find_symmetry_group()` for a mesh, on the surface
 holds indices of points).
 
 \param points the input of `detect_symmetries()`
-\param symmetries its output, in its order; the composed elements are appended
+\param symmetries its output, in its order; the composed elements are appended, and those it holds are made exact
 \param statistics what `detect_symmetries()` measured
 \param np `point_map` and `normal_map` (as for `detect_symmetries()`), `parameters::global_area_ratio`, `random_seed` and `callback`
 */

@@ -845,7 +845,7 @@ void drop_axial_slide(const Surface& surface, Eigen::Matrix4d& T, std::vector<st
 {
   Symmetry_record probe;
   probe.matrix = T;
-  classify(probe, length);
+  classify(probe, length, mean_point(region_points(surface, region)));
   if(probe.kind != Symmetry_kind::screw && probe.kind != Symmetry_kind::glide_reflection)
     return;
   Eigen::Matrix4d simpler = T;

@@ -133,7 +133,7 @@ struct Extraction_context
     if(s.rms_error > 0.3 * tolerance && close < 0.8 * errors.size())
       return false;
     s.rms_error_rel = diagonal > 0 ? s.rms_error / diagonal : 0.;
-    classify(s, scale);
+    classify(s, scale, mean_point(points));
     if(s.kind == Symmetry_kind::similarity && !fixes_scale(surface, T, points, 0.1))
       return false;
     const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;

@@ -111,7 +111,7 @@ private:
     }
     Symmetry_record s;
     s.matrix = orbit.generators.front();
-    classify(s, m_length);
+    classify(s, m_length, Vector3(m_N_inv.topRightCorner<3, 1>()));
     orbit.angle = s.angle;
     orbit.step = s.vector;
     if(s.has_axis) {

@@ -52,12 +52,30 @@ struct Symmetry_record
   bool composed = false;
 };
 
+// the mean of `points` (the origin if there are none): where a symmetry is classified
+inline Vector3 mean_point(const std::vector<Vector3>& points)
+{
+  Vector3 sum = Vector3::Zero();
+  for(const Vector3& p : points)
+    sum += p;
+  return points.empty() ? sum : Vector3(sum / static_cast<double>(points.size()));
+}
+
 // Fills kind, scale, angle, axis, plane and vector of `s` from s.matrix.
-// `length` is the input's scale: translations below 1e-3 length are zero.
-inline void classify(Symmetry_record& s, double length)
+// `length` is the input's scale: slides below 1e-2 length are zero.
+// `center` is a point of what s maps (its region's centroid, or the
+// input's). A rigid s is read as the isometry of its kind nearest to it
+// that moves `center` as s.matrix does: the scale and turn left in a
+// refined matrix, within the limits below, move a point at a distance d by
+// that error times d, and the origin may lie far from the input (a mirror
+// of a noisy gear 22 of its diagonals from the origin, its linear part
+// within 0.02 rad of a reflection: a glide by 26 tolerances read at the
+// origin, by 0.03 at its region; its rotations were all screws).
+inline void classify(Symmetry_record& s, double length, const Vector3& center)
 {
   const Matrix3 L = s.matrix.topLeftCorner<3, 3>();
   const Vector3 b = s.matrix.topRightCorner<3, 1>();
+  const Vector3 image = L * center + b;
   const double det = L.determinant();
   const double w = std::cbrt(std::abs(det));
   s.scale = w;
@@ -69,19 +87,23 @@ inline void classify(Symmetry_record& s, double length)
     svd.setThreshold(1e-6);
     return Vector3(svd.solve(rhs));
   };
+  // the translation of the isometry of linear part R that moves `center` to its image
+  auto translation_with = [&](const Matrix3& R) { return Vector3(image - R * center); };
+  const Matrix3 I = Matrix3::Identity();
   if(det > 0) {
     const Vector3 omega = so3_log(Q);
     s.angle = omega.norm();
     if(s.angle > small_angle) {
       s.axis_direction = omega / s.angle;
-      const double along = b.dot(s.axis_direction);
-      s.axis_point = fixed_point(Matrix3::Identity() - L, b - along * s.axis_direction);
+      const Vector3 t = scaled ? b : translation_with(Q);
+      const double along = t.dot(s.axis_direction);
+      s.axis_point = fixed_point(scaled ? Matrix3(I - L) : Matrix3(I - Q), t - along * s.axis_direction);
       s.vector = along * s.axis_direction;
       s.has_axis = true;
       s.kind = scaled ? Symmetry_kind::similarity
                       : (std::abs(along) < small_length ? Symmetry_kind::rotation : Symmetry_kind::screw);
     } else {
-      s.vector = b;
+      s.vector = scaled ? b : Vector3(image - center);
       s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::translation;
     }
     return;
@@ -90,14 +112,15 @@ inline void classify(Symmetry_record& s, double length)
   const Vector3 omega = so3_log(Matrix3(-Q));
   const double psi = omega.norm();
   if(psi < small_angle) { // Q = -I
-    s.vector = fixed_point(Matrix3::Identity() - L, b);
+    s.vector = scaled ? fixed_point(I - L, b) : Vector3(0.5 * (image + center));
     s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::point_reflection;
     return;
   }
   const Vector3 m = omega / psi;
   if(CGAL_PI - psi < small_angle) { // a reflection through the plane orthogonal to m
-    const double bn = b.dot(m);
-    const Vector3 tangential = b - bn * m;
+    const Vector3 t = scaled ? b : translation_with(Matrix3(I - 2. * m * m.transpose()));
+    const double bn = t.dot(m);
+    const Vector3 tangential = t - bn * m;
     s.plane_normal = m;
     s.plane_point = 0.5 * bn * m;
     s.vector = tangential;
@@ -108,7 +131,7 @@ inline void classify(Symmetry_record& s, double length)
   }
   s.axis_direction = m;
   s.angle = CGAL_PI - psi;
-  s.axis_point = fixed_point(Matrix3::Identity() - L, b);
+  s.axis_point = scaled ? fixed_point(I - L, b) : fixed_point(I - Q, translation_with(Q));
   s.has_axis = true;
   s.kind = scaled ? Symmetry_kind::similarity : Symmetry_kind::rotoreflection;
 }
