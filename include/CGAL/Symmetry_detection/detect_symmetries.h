@@ -107,8 +107,8 @@ a new map of whole connected components onto others (copies of a part), or
 until `maximum_number_of_symmetries` are found; a mode that a found symmetry
 already is (on that symmetry's region, for a map of copies) adds its votes
 to it and is not extracted, and a mode that maps less than a quarter
-of `minimum_area_ratio` from its votes' faces within 3 tolerances is
-rejected before any refinement. For each
+of `minimum_area_ratio` from its votes' faces within 3 tolerances (and
+no whole copy, see below) is rejected before any refinement. For each
 extracted mode, the symmetric region is grown
 over the faces from those of the mode's votes (faces whose centroid the
 transformation maps within the tolerance onto the surface, with
@@ -126,7 +126,10 @@ whose rotation (reflection) alone holds on a region at least as large becomes
 that rotation (reflection), refined on that region, since refinement cannot fix a slide that only
 small parts of the region resist (the end faces of a gear); the RMS error and area are
 measured there. Symmetries whose region (or its image, if smaller) covers
-less than `minimum_area_ratio` of the surface are dropped, and so are accidental partial symmetries: those
+less than `minimum_area_ratio` of the surface are dropped, unless they map whole connected
+components (80% of their area) onto other whole components and `minimum_area_ratio` is not given:
+a copy of a part then counts at any size (three copies at scales drawn in [1/4, 4] may have one of a
+fraction of a percent of the area). So are accidental partial symmetries: those
 whose RMS error exceeds 30% of the tolerance while less than 80% of their
 region maps within half of it (parts that merely cross each other within
 the tolerance spread their errors over it), and, when the noise accounts
@@ -145,8 +148,8 @@ until nothing new holds. So the \f$ n(n-1)/2 \f$ symmetries of \f$ n \f$ copies 
 too many for each to get votes of its own, follow from those that span the
 copies. A symmetry whose region and image lie in those of a larger one (an
 accidental partial similarity between two copies) is no factor. Once maps
-of copies are found, a connected component of at least
-`minimum_area_ratio` of the area that none of them reaches (its pairs got
+of copies are found, a connected component that none of them reaches (of any size, or of
+`minimum_area_ratio` at least when it is given; its pairs got
 too few votes for a mode of the whole cloud, which the climb samples) gets
 its own votes (those with a sample on it) clustered alone with the same
 kernel and up to 16 of their modes extracted in the same way, until a map
@@ -203,7 +206,7 @@ symmetries, conjugated.
   \cgalParamDefault{none}
 \cgalParamNEnd
 \cgalParamNBegin{parameters::minimum_area_ratio}
-  \cgalParamDescription{smallest region kept\, over the total area}
+  \cgalParamDescription{smallest region kept\, over the total area; when it is not given\, a map of whole components onto others (a copy) is kept at any size}
   \cgalParamType{`double`}
   \cgalParamDefault{0.02}
 \cgalParamNEnd

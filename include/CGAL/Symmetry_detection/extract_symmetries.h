@@ -196,7 +196,7 @@ as `Symmetry<Geom_traits, face_descriptor>` objects (see
   \cgalParamDefault{`false`}
 \cgalParamNEnd
 \cgalParamNBegin{parameters::minimum_area_ratio}
-  \cgalParamDescription{smallest region kept\, over the total area}
+  \cgalParamDescription{smallest region kept\, over the total area; when it is not given\, a map of whole components onto others (a copy) is kept at any size}
   \cgalParamType{`double`}
   \cgalParamDefault{0.02}
 \cgalParamNEnd

@@ -114,7 +114,8 @@ CGAL_SYMMETRY_DETECTION_PARAMETER(kernel_size_ratio)
 /// number of mean-shift seeds (all transformations when fewer). Default 2000.
 CGAL_SYMMETRY_DETECTION_PARAMETER(number_of_seeds)
 
-/// smallest symmetric region reported, as a fraction of the total area. Default 0.02.
+/// smallest symmetric region reported, as a fraction of the total area. Default 0.02, for all but the
+/// maps of whole components onto others (copies), which are then reported at any size.
 CGAL_SYMMETRY_DETECTION_PARAMETER(minimum_area_ratio)
 /// distance from the surface within which a mapped point counts as mapped, on a clean input, as a
 /// fraction of the input's scale (`detect_symmetries()`; the group stage takes the tolerance measured

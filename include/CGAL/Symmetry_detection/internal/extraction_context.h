@@ -43,6 +43,7 @@ struct Extraction_context
   double tolerance = 0;     // distance within which a point counts as mapped
   double scale = 0;         // the input's invariant length scale
   double minimum_area = 0;  // smallest region kept, over the total area
+  bool copies_at_any_size = true; // whether a map of whole copies is kept below it
   double diagonal = 0;      // of the bounding box
   Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity(); // the reference reflection of the logs
   std::vector<Eigen::Vector3d> probes; // points to compare transformations on
@@ -50,8 +51,9 @@ struct Extraction_context
   Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero(); // the support's bounding box
 
   Extraction_context(const Surface& s, const std::vector<Eigen::Vector3d>& support, double tol, double length,
-                     double min_area, const Eigen::Matrix4d& reflection)
-      : surface(s), tolerance(tol), scale(length), minimum_area(min_area), mirror(reflection)
+                     double min_area, bool copies_any_size, const Eigen::Matrix4d& reflection)
+      : surface(s), tolerance(tol), scale(length), minimum_area(min_area), copies_at_any_size(copies_any_size),
+        mirror(reflection)
   {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for(const Eigen::Vector3d& p : support) {
@@ -101,9 +103,12 @@ struct Extraction_context
   // its region (refinement may pull a weak mode to the identity, which holds
   // everywhere), the smaller of the region and its image covers
   // `minimum_area` (a similarity that shrinks a region onto a spot fits it
-  // trivially), its errors are not those of an accidental fit, and, for a
-  // similarity, its region fixes the scale (`fixes_scale()`).
-  bool measure(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, Symmetry_record& s) const
+  // trivially), unless T maps whole copies (`whole_copies`: whole components
+  // onto others, a copy of a part, at any size if `copies_at_any_size`), its errors are not those of
+  // an accidental fit, and, for a similarity, its region fixes the scale
+  // (`fixes_scale()`).
+  bool measure(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, Symmetry_record& s,
+               bool whole_copies = false) const
   {
     const std::vector<Eigen::Vector3d> points = region_points(surface, region);
     double moved = 0;
@@ -116,7 +121,7 @@ struct Extraction_context
     s.region_area = area_of(surface, region);
     s.area_rel = s.region_area / surface.total_area();
     const double w2 = std::pow(std::abs(T.topLeftCorner<3, 3>().determinant()), 2. / 3.);
-    if(s.area_rel * (std::min)(1., w2) < minimum_area)
+    if(s.area_rel * (std::min)(1., w2) < minimum_area && !(whole_copies && copies_at_any_size))
       return false;
     const std::vector<double> errors = distances(surface, T, points);
     double sum = 0;

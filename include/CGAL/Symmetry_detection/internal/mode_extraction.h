@@ -36,6 +36,9 @@ namespace internal {
 struct Extraction_parameters
 {
   double minimum_area = parameters::defaults::minimum_area_ratio;
+  // whether a map of whole copies is kept below `minimum_area` (unless a
+  // `minimum_area_ratio` is given: a user's value holds for every symmetry)
+  bool copies_at_any_size = true;
   std::size_t maximum = parameters::defaults::maximum_number_of_symmetries;
   bool rigid_only = false;
   std::size_t number_of_seeds = parameters::defaults::number_of_seeds;
@@ -55,6 +58,7 @@ struct Extraction_parameters
     using CGAL::parameters::get_parameter;
     Extraction_parameters p;
     p.minimum_area = choose_parameter(get_parameter(np, internal_np::minimum_area_ratio), p.minimum_area);
+    p.copies_at_any_size = CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_area_ratio_t>::value;
     p.maximum = choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetries), p.maximum);
     p.rigid_only = choose_parameter(get_parameter(np, internal_np::rigid_only), false);
     p.number_of_seeds = choose_parameter(get_parameter(np, internal_np::number_of_seeds), p.number_of_seeds);
@@ -104,7 +108,7 @@ public:
       : m_surface(surface), m_samples(samples), m_cloud(cloud), m_metric(metric), m_parameters(parameters),
         m_progress(progress), m_stats(stats),
         m_context(surface, samples.support, parameters.tolerance(samples), samples.scale, parameters.minimum_area,
-                  cloud.mirror),
+                  parameters.copies_at_any_size, cloud.mirror),
         m_lie(Pluggable<NamedParameters>::lie_algebra_map(np)), m_noisy(stats.noise_sets_tolerance),
         m_components(surface)
   {
@@ -113,6 +117,7 @@ public:
     // about 4000 faces (points), evenly strided, to tell how much of the surface a transformation maps
     for(std::size_t f = 0; f < surface.number_of_faces(); f += (std::max<std::size_t>)(1, surface.number_of_faces() / 4000))
       m_probe_faces.push_back(f);
+    m_parts.find_components(surface); // (for maps_whole_copies(), from the first mode on)
   }
 
   std::vector<Symmetry_record> run(const std::vector<Cluster>& clusters)
@@ -179,8 +184,9 @@ private:
     const std::vector<std::size_t> seeds = seeds_of(cluster);
     std::vector<std::size_t> region = grow_region(m_surface, T, seeds, 3. * tolerance);
     // a mode of scattered votes maps almost nothing even within 3 tolerances:
-    // it is rejected before any refinement
-    if(area_of(m_surface, region) < 0.25 * m_parameters.minimum_area * m_surface.total_area())
+    // it is rejected before any refinement (a small copy is no such mode)
+    if(area_of(m_surface, region) < 0.25 * m_parameters.minimum_area * m_surface.total_area() &&
+       !maps_whole_copies(T, region, 3. * tolerance))
       return false;
     for(int round = 0; round < 2 && region.size() >= 4; ++round) {
       T = refine(m_surface, T, subset(region_points(m_surface, region), 500), similarities, refinement_steps);
@@ -193,7 +199,25 @@ private:
     fix_weak_slide(m_surface, T, region, seeds, m_probe_faces, tolerance, similarities);
     add_unreached_components(m_surface, m_components, T, region, tolerance);
     s.votes = cluster.members.size();
-    return m_context.measure(T, region, s);
+    return m_context.measure(T, region, s, maps_whole_copies(T, region, tolerance));
+  }
+
+  // Whether T maps `region`, whole components (80% of their area), onto
+  // other whole components within `tolerance`: a copy of a part, which
+  // counts at any size (three copies at scales drawn in [1/4, 4] may have
+  // one of a fraction of a percent of the area; on 20 draws, 16 of their 60
+  // similarities were missed, each from a copy under 2%). Tested only where the area (the
+  // smaller of the region and its image, as measure() takes it) is short.
+  bool maps_whole_copies(const Eigen::Matrix4d& T, const std::vector<std::size_t>& region, double tolerance) const
+  {
+    const double w2 = std::pow(std::abs(T.topLeftCorner<3, 3>().determinant()), 2. / 3.);
+    if(!m_parameters.copies_at_any_size ||
+       area_of(m_surface, region) * (std::min)(1., w2) >= m_parameters.minimum_area * m_surface.total_area())
+      return false; // (not needed, or not asked for)
+    Symmetry_record s;
+    s.matrix = T;
+    s.region_faces = region;
+    return m_parts.maps_copies(m_surface, region, image_faces(m_surface, s, tolerance));
   }
 
   // A duplicate (the same transformation or its inverse) adds its votes to
@@ -277,8 +301,9 @@ private:
     }
   }
 
-  // the components of at least `minimum_area_ratio` of the area that no map
-  // of copies reaches, largest first (none if no map of copies was found)
+  // the components that no map of copies reaches, largest first (none if
+  // no map of copies was found); of any size where a map of whole copies
+  // counts at any size (`maps_whole_copies()`), else of `minimum_area` at least
   std::vector<std::size_t> lone_components() const
   {
     const std::vector<char> reached = m_parts.reached_components();
@@ -286,7 +311,8 @@ private:
     if(std::find(reached.begin(), reached.end(), 1) == reached.end())
       return lone;
     for(std::size_t c = 0; c < reached.size(); ++c)
-      if(!reached[c] && m_parts.component_area[c] >= m_parameters.minimum_area * m_surface.total_area())
+      if(!reached[c] && (m_parameters.copies_at_any_size ||
+                         m_parts.component_area[c] >= m_parameters.minimum_area * m_surface.total_area()))
         lone.push_back(c);
     std::stable_sort(lone.begin(), lone.end(),
                      [&](std::size_t a, std::size_t b) { return m_parts.component_area[a] > m_parts.component_area[b]; });
