@@ -380,13 +380,9 @@ private:
       region = grow_region(m_surface, T, seeds, m_context.tolerance);
       // only copies compose: a product must map whole parts too, and then
       // counts at any size (as a mode does: `Mode_extraction::maps_whole_copies()`)
-      Symmetry_record product;
-      product.matrix = T;
-      product.region_faces = region;
-      std::vector<std::size_t> image = image_faces(m_surface, product, m_context.tolerance);
-      if(m_parts.maps_copies(m_surface, region, image) && m_context.measure(T, region, made[k], true)) {
-        made_images[k] = std::move(image);
-        kept[k] = 1;
+      if(m_context.measure(T, region, made[k], true)) {
+        made_images[k] = image_faces(m_surface, made[k], m_context.tolerance);
+        kept[k] = m_parts.maps_copies(m_surface, made[k].region_faces, made_images[k]) ? 1 : 0;
       }
       made[k].composed = true;
       made[k].votes = 0;
