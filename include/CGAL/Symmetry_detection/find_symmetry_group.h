@@ -32,9 +32,10 @@ namespace internal {
 // The symmetries that may belong to the point group of the whole input:
 // isometries with a fixed point whose region covers `global_area` of it,
 // the screws and glide reflections that slide by less than `tolerance`
-// included (a noisy gear's refined rotations may slide along its axis by a
-// fraction of the noise: on one draw of an 18-tooth gear at 1 mean edge, all
-// of them did, and the group was taken from the inertia axes alone).
+// included (a slide within the tolerance is no evidence against a rotation
+// or a reflection; when the kinds were read at the origin, every rotation of
+// a noisy 18-tooth gear placed far from it was such a screw, and the group
+// was taken from the inertia axes alone).
 inline std::vector<std::size_t> global_candidates(const std::vector<Symmetry_record>& symmetries, double global_area,
                                                   double tolerance)
 {
@@ -814,8 +815,8 @@ symmetries, completes it by composition, and names it.
 The candidates are the detected rotations, reflections, rotoreflections and
 point reflections whose region covers at least `global_area_ratio` of the
 surface, and the screws and glide reflections among those that slide by
-less than the tolerance (a noisy gear's refined rotations may slide along
-its axis by a fraction of the noise). A symmetry of the whole surface fixes its area centroid, so the
+less than the tolerance (a slide within the tolerance is no evidence
+against a rotation or a reflection). A symmetry of the whole surface fixes its area centroid, so the
 group is generated about it, from the candidates that fix it within the
 detection's tolerance; if the point the candidates fix (least squares, a
 candidate that misses it by more than the tolerance dropped) is elsewhere,
