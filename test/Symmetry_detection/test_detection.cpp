@@ -156,8 +156,11 @@ TEST(SampleSurface, ExactPlanarPartsAreExactWhereverPlaced)
 
 TEST(SampleSurface, SmallerComponentsAreSampledDenser)
 {
-  // a torus and copies at half and a tenth of its size: per area, the half
-  // copy gets twice the samples, the tenth at most 4 times (not 10)
+  // a torus and copies of it at half and a tenth of its size: per area, by
+  // their areas alone the half copy gets twice the samples and the tenth 4
+  // times (not 10); they have the torus's triangles, which raise them to 4
+  // and 100 times, by 2 and 96: those 0.5 and 0.96 of the torus's samples
+  // are scaled to 1 together
   const Mesh torus = sd_test::torus(2., 0.7, 120, 60);
   const std::size_t faces = torus.number_of_faces();
   const double scales[] = {1., 0.5, 0.1};
@@ -169,11 +172,34 @@ TEST(SampleSurface, SmallerComponentsAreSampledDenser)
   double count[3] = {0, 0, 0};
   for(const SD::Sample& s : set.samples)
     ++count[s.face / faces];
-  const double weight[3] = {1., 2. * 0.25, 4. * 0.01}, total = weight[0] + weight[1] + weight[2];
+  const double added = 0.5 + 0.96;
+  const double weight[3] = {1., 0.25 * (2. + 2. / added), 0.01 * (4. + 96. / added)};
+  const double total = weight[0] + weight[1] + weight[2];
   for(int k = 0; k < 3; ++k) {
     const double p = weight[k] / total, n = static_cast<double>(set.drawn);
     EXPECT_NEAR(count[k], p * n, 4. * std::sqrt(n * p * (1 - p))) << "copy " << k;
   }
+}
+
+TEST(SampleSurface, ComponentDensitiesFollowAreaThenTriangles)
+{
+  // tessellated alike: by area only, sqrt(A_max / A) up to 4
+  std::vector<double> d = SD::internal::component_densities({1., 0.25, 0.02}, {100., 25., 2.});
+  EXPECT_DOUBLE_EQ(d[0], 1.);
+  EXPECT_DOUBLE_EQ(d[1], 2.);
+  EXPECT_DOUBLE_EQ(d[2], 4.);
+  // a copy of the same triangles at 1/13 of the size: as many samples
+  d = SD::internal::component_densities({1., 1. / 169.}, {100., 100.});
+  EXPECT_NEAR(d[1], 169., 1e-9);
+  // coarser than the largest: by area only
+  d = SD::internal::component_densities({1., 0.01}, {1000., 1.});
+  EXPECT_DOUBLE_EQ(d[1], 4.);
+  // four small parts, each as finely tessellated as 100 times the largest:
+  // raised from 4 to 100 on 1% of its area, each would add 0.96 of the
+  // largest's samples; the 3.84 are scaled to 1 together
+  d = SD::internal::component_densities({1., 0.01, 0.01, 0.01, 0.01}, {100., 1000., 1000., 1000., 1000.});
+  for(int k = 1; k < 5; ++k)
+    EXPECT_NEAR(d[k], 4. + 96. / (4. * 0.96), 1e-9) << k;
 }
 
 TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
@@ -184,9 +210,12 @@ TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
   const std::vector<std::array<Eigen::Vector3d, 3> > corners = {{a, b, c}, {e, e + b, e + c}, {b, d, c}};
   const std::vector<std::size_t> component = SD::internal::triangle_components(SD::internal::Corner_positions(corners));
   EXPECT_EQ(component, (std::vector<std::size_t>{0, 1, 0}));
+  // the lone triangle, 1 of 3 on 2% of the area, is sampled by its area
+  // (sqrt(1 / 0.02), at most 4) and as its triangle (25 times the density
+  // of the others' 2 triangles on 1)
   const std::vector<double> density = SD::internal::triangle_densities(component, {0.5, 0.02, 0.5});
   EXPECT_DOUBLE_EQ(density[0], 1.);
-  EXPECT_DOUBLE_EQ(density[1], 4.); // sqrt(1 / 0.02) > 4: capped
+  EXPECT_DOUBLE_EQ(density[1], 25.);
 }
 
 TEST(SurfaceBoundary, EdgesOfOneTriangleOnlyComparedByPosition)

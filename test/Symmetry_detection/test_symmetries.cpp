@@ -532,22 +532,28 @@ TEST(DetectSymmetries, CopiesUpToSixteenTimesApartInSizeAreSimilarities)
       expect_top_scales_are(found, scene, "scene " + std::to_string(scene_id) + ", trial " + std::to_string(trial));
     }
   }
-  // A copy of 0.6% of the area (scales 2.56, 0.25 and 2.04): its two
-  // similarities (of 10.2 and 8.15) were missed, the copy being under
-  // minimum_area_ratio (its own votes were not clustered, and its modes
-  // would have been rejected).
-  sd_test::Random small_draw(516);
-  std::vector<Eigen::Matrix4d> placements = random_placements(616, 3);
-  for(Eigen::Matrix4d& P : placements) {
-    P.topLeftCorner<3, 3>() *= std::exp(small_draw.uniform(std::log(0.25), std::log(4.)));
-    P.topRightCorner<3, 1>() *= 4.;
-  }
-  const Copies_scene scene(42, placements);
-  for(int trial = 0; trial < 2; ++trial) {
-    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100. * 12.);
-    const auto found = detect(sd_test::transformed(scene.mesh, F));
-    expect_top_results_are(found, scene, F, 0.005);
-    expect_top_scales_are(found, scene, "a copy of 0.6% of the area, trial " + std::to_string(trial));
+  // Two draws of the scratch runs that missed. Draw 16 (scales 2.56, 0.25
+  // and 2.04): a copy of 0.6% of the area, whose two similarities (of 10.2
+  // and 8.15) were missed, the copy being under minimum_area_ratio (its own
+  // votes were not clustered, and its modes would have been rejected).
+  // Draw 2 (scales 3.70, 0.31 and 0.27): nothing was found, the two small
+  // copies having 56 and 29 samples for the large one's 1,617, until
+  // sampling followed their triangles.
+  struct Draw { int id, blob; const char* what; };
+  for(const Draw& d : {Draw{16, 42, "a copy of 0.6% of the area"}, Draw{2, 43, "a copy 12 and 14 times the others"}}) {
+    sd_test::Random small_draw(500 + d.id);
+    std::vector<Eigen::Matrix4d> placements = random_placements(600 + d.id, 3);
+    for(Eigen::Matrix4d& P : placements) {
+      P.topLeftCorner<3, 3>() *= std::exp(small_draw.uniform(std::log(0.25), std::log(4.)));
+      P.topRightCorner<3, 1>() *= 4.;
+    }
+    const Copies_scene scene(d.blob, placements);
+    for(int trial = 0; trial < 2; ++trial) {
+      const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100. * 12.);
+      const auto found = detect(sd_test::transformed(scene.mesh, F));
+      expect_top_results_are(found, scene, F, 0.005);
+      expect_top_scales_are(found, scene, std::string(d.what) + ", trial " + std::to_string(trial));
+    }
   }
 }
 

@@ -279,7 +279,11 @@ principal directions are unreliable.
   component's: a copy at half the size of another gets half of its
   samples rather than a quarter, so that the votes of a similarity between
   copies of different sizes (up to 4 times) do not starve. Copies of one
-  size, and connected models, are sampled uniformly in area.
+  size, and connected models, are sampled uniformly in area. A component
+  with more triangles per area than the largest one (a copy of one mesh at
+  a smaller size) is sampled as densely as its triangles, up to as many
+  samples as the largest component; what the triangles add takes together
+  at most as many samples as the largest component.
 - *Frames and curvatures* come from `CGAL::Monge_via_jet_fitting` on the
   nearest points of a denser sampling of the surface, drawn the same way (so that
   coarse CAD meshes with large triangles are handled like fine ones), with
