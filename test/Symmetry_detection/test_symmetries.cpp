@@ -32,6 +32,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
@@ -553,6 +554,39 @@ TEST(DetectSymmetries, CopiesUpToSixteenTimesApartInSizeAreSimilarities)
       const auto found = detect(sd_test::transformed(scene.mesh, F));
       expect_top_results_are(found, scene, F, 0.005);
       expect_top_scales_are(found, scene, std::string(d.what) + ", trial " + std::to_string(trial));
+    }
+  }
+}
+
+TEST(DetectSymmetries, SmallCopiesFarApartHaveNoRoughTurns)
+{
+  // three copies of a blob at scales 0.54, 0.44 and 0.57, 16 apart (draw 32
+  // of the scales above): the input's tolerance is a quarter of a copy's
+  // radius, and rough turns of one copy onto another passed it (48 results
+  // for the 3 similarities). Judged at the copies' size, every result is one
+  // of the 3, within 1% of the diagonal, as is and under a random similarity.
+  sd_test::Random draw(532), rnd(79);
+  std::vector<Eigen::Matrix4d> placements = random_placements(632, 3);
+  for(Eigen::Matrix4d& P : placements) {
+    P.topLeftCorner<3, 3>() *= std::exp(draw.uniform(std::log(0.25), std::log(4.)));
+    P.topRightCorner<3, 1>() *= 4.;
+  }
+  const Copies_scene scene(43, placements);
+  for(int trial = 0; trial < 2; ++trial) {
+    const Eigen::Matrix4d F = sd_test::trial_placement(rnd, trial, 2., 100. * 12.);
+    const auto found = detect(sd_test::transformed(scene.mesh, F));
+    expect_top_results_are(found, scene, F, 0.005);
+    const double diag = diagonal(sd_test::transformed(scene.mesh, F));
+    for(const auto& s : found) {
+      double best = 1e300;
+      for(const auto& truth : scene.truth) {
+        const Eigen::Matrix4d T = F * truth.first * F.inverse();
+        std::vector<Eigen::Vector3d> source;
+        for(const Eigen::Vector3d& p : truth.second)
+          source.push_back((F * p.homogeneous()).head<3>());
+        best = std::min({best, point_error(s.matrix(), T, source), point_error(s.matrix().inverse(), T, source)});
+      }
+      EXPECT_LT(best / diag, 0.01) << "trial " << trial << ", scale " << s.scale() << ", votes " << s.votes();
     }
   }
 }

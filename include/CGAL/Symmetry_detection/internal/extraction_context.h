@@ -41,6 +41,8 @@ struct Extraction_context
 {
   const Surface& surface;
   double tolerance = 0;     // distance within which a point counts as mapped
+  double tolerance_ratio = 0; // its part that grows with a length (the input's scale, or a region's)
+  double noise_tolerance = 0; // its part that follows the noise
   double scale = 0;         // the input's invariant length scale
   double minimum_area = 0;  // smallest region kept, over the total area
   bool copies_at_any_size = true; // whether a map of whole copies is kept below it
@@ -50,9 +52,11 @@ struct Extraction_context
   Eigen::Vector3d probe_mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero(); // the support's bounding box
 
-  Extraction_context(const Surface& s, const std::vector<Eigen::Vector3d>& support, double tol, double length,
-                     double min_area, bool copies_any_size, const Eigen::Matrix4d& reflection)
-      : surface(s), tolerance(tol), scale(length), minimum_area(min_area), copies_at_any_size(copies_any_size),
+  // The tolerance is hypot(ratio * length, noise_term).
+  Extraction_context(const Surface& s, const std::vector<Eigen::Vector3d>& support, double ratio, double noise_term,
+                     double length, double min_area, bool copies_any_size, const Eigen::Matrix4d& reflection)
+      : surface(s), tolerance(std::hypot(ratio * length, noise_term)), tolerance_ratio(ratio),
+        noise_tolerance(noise_term), scale(length), minimum_area(min_area), copies_at_any_size(copies_any_size),
         mirror(reflection)
   {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -99,6 +103,22 @@ struct Extraction_context
     return true;
   }
 
+  // The tolerance at the size of what T maps `points` onto (their RMS
+  // distance to their centroid, times T's scale), where that is smaller
+  // than the input's: a map between two small parts far apart is judged as
+  // a map between them alone would be, rather than at a tolerance that may
+  // be a quarter of their size (where a rough turn of one blob onto another
+  // fits).
+  double region_tolerance(const std::vector<Eigen::Vector3d>& points, double w) const
+  {
+    const Eigen::Vector3d c = mean_point(points);
+    double sum = 0;
+    for(const Eigen::Vector3d& p : points)
+      sum += (p - c).squaredNorm();
+    const double spread = points.empty() ? 0. : w * std::sqrt(sum / static_cast<double>(points.size()));
+    return (std::min)(tolerance, std::hypot(tolerance_ratio * spread, noise_tolerance));
+  }
+
   // Fills `s` from T and its region, and whether it is a symmetry: it moves
   // its region (refinement may pull a weak mode to the identity, which holds
   // everywhere), the smaller of the region and its image covers
@@ -124,18 +144,19 @@ struct Extraction_context
     if(s.area_rel * (std::min)(1., w2) < minimum_area && !(whole_copies && copies_at_any_size))
       return false;
     const std::vector<double> errors = distances(surface, T, points);
+    const double band = region_tolerance(points, std::sqrt(w2));
     double sum = 0;
     std::size_t close = 0;
     for(double e : errors) {
       sum += e * e;
-      close += e <= 0.5 * tolerance ? 1 : 0;
+      close += e <= 0.5 * band ? 1 : 0;
     }
     s.rms_error = errors.empty() ? 0. : std::sqrt(sum / errors.size());
     // An accidental partial symmetry (two parts that happen to cross within
     // the tolerance) spreads its errors over the band: RMS about half of it,
     // and only 45-77% of the region within half of it. A true one, even
     // under noise of a third of the band, keeps 80% there.
-    if(s.rms_error > 0.3 * tolerance && close < 0.8 * errors.size())
+    if(s.rms_error > 0.3 * band && close < 0.8 * errors.size())
       return false;
     s.rms_error_rel = diagonal > 0 ? s.rms_error / diagonal : 0.;
     classify(s, scale, mean_point(points));

@@ -72,16 +72,15 @@ struct Extraction_parameters
                                              function + ": noise_tolerance_factor must be in [0, 100]");
     return p;
   }
-  double tolerance(const Sample_set& samples) const
-  {
-    return std::hypot(tolerance_ratio * samples.scale, noise_factor * samples.noise.level);
-  }
+  // the tolerance's term of the noise; with tolerance_ratio times a length
+  // (the input's scale, or a region's), added in quadrature, the tolerance
+  double noise_tolerance(const Sample_set& samples) const { return noise_factor * samples.noise.level; }
   // Whether the noise accounts for much of the tolerance (its term over half
   // of the clean one): true symmetries then share an error floor, and the
   // extraction measures on the denoised surface (Surface_index).
   bool noise_sets_tolerance(const Sample_set& samples) const
   {
-    return noise_factor * samples.noise.level > 0.5 * tolerance_ratio * samples.scale;
+    return noise_tolerance(samples) > 0.5 * tolerance_ratio * samples.scale;
   }
 };
 
@@ -107,8 +106,8 @@ public:
                   Progress& progress, Detection_statistics& stats)
       : m_surface(surface), m_samples(samples), m_cloud(cloud), m_metric(metric), m_parameters(parameters),
         m_progress(progress), m_stats(stats),
-        m_context(surface, samples.support, parameters.tolerance(samples), samples.scale, parameters.minimum_area,
-                  parameters.copies_at_any_size, cloud.mirror),
+        m_context(surface, samples.support, parameters.tolerance_ratio, parameters.noise_tolerance(samples),
+                  samples.scale, parameters.minimum_area, parameters.copies_at_any_size, cloud.mirror),
         m_lie(Pluggable<NamedParameters>::lie_algebra_map(np)), m_noisy(stats.noise_sets_tolerance),
         m_components(surface)
   {
