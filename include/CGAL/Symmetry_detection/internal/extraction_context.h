@@ -104,14 +104,13 @@ struct Extraction_context
   }
 
   // The tolerance at the size of what T maps `points` onto (their RMS
-  // distance to their centroid, times T's scale), where that is smaller
-  // than the input's: a map between two small parts far apart is judged as
-  // a map between them alone would be, rather than at a tolerance that may
-  // be a quarter of their size (where a rough turn of one blob onto another
-  // fits).
-  double region_tolerance(const std::vector<Eigen::Vector3d>& points, double w) const
+  // distance to their centroid `c`, times T's scale `w`), where that is
+  // smaller than the input's: a map between two small parts far apart is
+  // judged as a map between them alone would be, rather than at a tolerance
+  // that may be a quarter of their size (where a rough turn of one blob
+  // onto another fits).
+  double region_tolerance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& c, double w) const
   {
-    const Eigen::Vector3d c = mean_point(points);
     double sum = 0;
     for(const Eigen::Vector3d& p : points)
       sum += (p - c).squaredNorm();
@@ -144,7 +143,8 @@ struct Extraction_context
     if(s.area_rel * (std::min)(1., w2) < minimum_area && !(whole_copies && copies_at_any_size))
       return false;
     const std::vector<double> errors = distances(surface, T, points);
-    const double band = region_tolerance(points, std::sqrt(w2));
+    const Eigen::Vector3d center = mean_point(points);
+    const double band = region_tolerance(points, center, std::sqrt(w2));
     double sum = 0;
     std::size_t close = 0;
     for(double e : errors) {
@@ -159,7 +159,7 @@ struct Extraction_context
     if(s.rms_error > 0.3 * band && close < 0.8 * errors.size())
       return false;
     s.rms_error_rel = diagonal > 0 ? s.rms_error / diagonal : 0.;
-    classify(s, scale, mean_point(points));
+    classify(s, scale, center);
     if(s.kind == Symmetry_kind::similarity && !fixes_scale(surface, T, points, 0.1))
       return false;
     const bool improper = T.topLeftCorner<3, 3>().determinant() < 0;
