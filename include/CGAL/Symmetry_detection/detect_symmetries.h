@@ -134,8 +134,9 @@ whose RMS error exceeds 30% of the tolerance while less than 80% of their
 region maps within half of it (parts that merely cross each other within
 the tolerance spread their errors over it), the tolerance being here that
 of the region's image where it is smaller (`distance_tolerance_ratio`
-times the image's RMS distance to its centroid, and the noise's term:
-small parts far apart are judged as they would be alone), and, when the noise accounts
+times the image's RMS distance to its centroid, and the noise's term, but
+at least the spacing of its faces: small parts far apart are judged as
+they would be alone), and, when the noise accounts
 for much of the tolerance (3 noise levels above half of 1% of the scale:
 `Detection_statistics::noise_sets_tolerance`), those whose RMS error exceeds 1.4 times the lowest of all
 candidates (a true symmetry's error is then the noise floor; accidental

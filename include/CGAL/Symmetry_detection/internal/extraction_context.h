@@ -108,14 +108,17 @@ struct Extraction_context
   // smaller than the input's: a map between two small parts far apart is
   // judged as a map between them alone would be, rather than at a tolerance
   // that may be a quarter of their size (where a rough turn of one blob
-  // onto another fits).
-  double region_tolerance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& c, double w) const
+  // onto another fits). It is at least the spacing of the region's faces
+  // (`spacing`, times w): two tessellations of one shape differ by their
+  // faceting, a fraction of an edge, however small the part.
+  double region_tolerance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& c, double w,
+                          double spacing) const
   {
     double sum = 0;
     for(const Eigen::Vector3d& p : points)
       sum += (p - c).squaredNorm();
     const double spread = points.empty() ? 0. : w * std::sqrt(sum / static_cast<double>(points.size()));
-    return (std::min)(tolerance, std::hypot(tolerance_ratio * spread, noise_tolerance));
+    return (std::min)(tolerance, (std::max)(w * spacing, std::hypot(tolerance_ratio * spread, noise_tolerance)));
   }
 
   // Fills `s` from T and its region, and whether it is a symmetry: it moves
@@ -144,7 +147,8 @@ struct Extraction_context
       return false;
     const std::vector<double> errors = distances(surface, T, points);
     const Eigen::Vector3d center = mean_point(points);
-    const double band = region_tolerance(points, center, std::sqrt(w2));
+    const double spacing = std::sqrt(s.region_area / static_cast<double>(region.size())); // (of faces or points)
+    const double band = region_tolerance(points, center, std::sqrt(w2), spacing);
     double sum = 0;
     std::size_t close = 0;
     for(double e : errors) {
