@@ -187,18 +187,36 @@ private:
     if(area_of(m_surface, region) < 0.25 * m_parameters.minimum_area * m_surface.total_area() &&
        !maps_whole_copies(T, region, 3. * tolerance))
       return false;
+    const double mode_scale = scale_of(T);
     for(int round = 0; round < 2 && region.size() >= 4; ++round) {
       T = refine(m_surface, T, subset(region_points(m_surface, region), 500), similarities, refinement_steps);
-      if(m_context.near_identity(T))
+      if(m_context.near_identity(T) || diverged(T, mode_scale))
         return false;
       region = grow_region(m_surface, T, seeds, round == 0 ? 2. * tolerance : tolerance);
     }
     // corrections of slides the votes and the refinement leave in (gears)
     drop_axial_slide(m_surface, T, region, seeds, tolerance, m_samples.scale, similarities);
     fix_weak_slide(m_surface, T, region, seeds, m_probe_faces, tolerance, similarities);
+    if(diverged(T, mode_scale))
+      return false;
     add_unreached_components(m_surface, m_components, T, region, tolerance);
     s.votes = cluster.members.size();
     return m_context.measure(T, region, s, maps_whole_copies(T, region, tolerance));
+  }
+
+  static double scale_of(const Eigen::Matrix4d& T) { return std::cbrt(std::abs(T.topLeftCorner<3, 3>().determinant())); }
+
+  // Whether the refinement of a mode of scale `mode_scale` ran away: T is
+  // not finite, or its scale left [1/4, 4] times the mode's. A similarity
+  // that shrinks its region to a point maps it onto the surface, and the
+  // point-to-plane refinement can slide into that (a fuzzed scan of 59
+  // points reached scales of 1e-167 and 1e185, whose classification then
+  // read an uninitialised rank: Eigen 3.4's SVD of a non-finite matrix).
+  // The votes' scale (the curvature ratio) is within about 10%.
+  static bool diverged(const Eigen::Matrix4d& T, double mode_scale)
+  {
+    const double ratio = scale_of(T) / mode_scale;
+    return !T.allFinite() || !(ratio >= 0.25 && ratio <= 4.);
   }
 
   // Whether T maps `region`, whole components (80% of their area), onto

@@ -79,6 +79,12 @@ inline void classify(Symmetry_record& s, double length, const Vector3& center)
   const double det = L.determinant();
   const double w = std::cbrt(std::abs(det));
   s.scale = w;
+  if(!s.matrix.allFinite() || !center.allFinite() || !(w > 0) || !std::isfinite(w)) {
+    // (no axis, plane or fixed point to read: the SVD below is undefined on
+    // a non-finite matrix in Eigen 3.4; the stages reject such matrices)
+    s.kind = Symmetry_kind::similarity;
+    return;
+  }
   const Matrix3 Q = L / w;
   const double small_length = 1e-2 * length, small_angle = 2e-2;
   const bool scaled = std::abs(std::log(w)) > 1e-2;
