@@ -2,6 +2,7 @@
 // ground truth, their moved/rotated/scaled copies, and CGAL's data set.
 
 #include <CGAL/Symmetry_detection/cluster_transformations.h>
+#include <CGAL/Symmetry_detection/detect_symmetries.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/sample_surface.h>
 #include <CGAL/Symmetry_detection/internal/extract_symmetry.h>
@@ -15,6 +16,8 @@
 #include "test_util.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/property_map.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -408,6 +411,54 @@ TEST(SampleSurface, OneTriangleIsBoundedAndFlat)
   EXPECT_EQ(set.samples.size(), 6u); // its corners, 2 boundary edges each
   EXPECT_EQ(set.corners, 6u);
   EXPECT_EQ(set.pruned_flat + set.pruned_degenerate, 50u);
+}
+
+TEST(SampleSurface, SmallPointSetIsDrawnAtMostOncePerPoint)
+{
+  // 200 points with normals: 2000 draws among them would only repeat them
+  // (and the pairs of repeats cost as their square)
+  Mesh torus = sd_test::torus(2., 0.7, 20, 10);
+  auto normals = torus.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(torus, normals);
+  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+  std::vector<Point_with_normal> points;
+  for(auto v : torus.vertices())
+    points.emplace_back(torus.point(v), normals[v]);
+  ASSERT_EQ(points.size(), 200u);
+  const auto maps = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                        .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const SD::Sample_set all = SD::sample_surface(points, maps);
+  EXPECT_EQ(all.drawn, 200u);
+  EXPECT_LE(all.samples.size(), 200u);
+  const SD::Sample_set some = SD::sample_surface(points, maps.number_of_samples(150));
+  EXPECT_EQ(some.drawn, 150u);
+}
+
+TEST(SampleSurface, CoincidentPointsAreOneSupportPoint)
+{
+  // 800 points of a torus, and 100,000 copies of one of them: CGAL's k-d
+  // trees grow a level per copy (their recursive construction overflowed
+  // the stack), so each position is one support point, and the detection's
+  // trees hold it once too
+  Mesh torus = sd_test::torus(2., 0.7, 40, 20);
+  auto normals = torus.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(torus, normals);
+  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+  std::vector<Point_with_normal> points;
+  for(auto v : torus.vertices())
+    points.emplace_back(torus.point(v), normals[v]);
+  ASSERT_EQ(points.size(), 800u);
+  points.insert(points.end(), 100000, points[17]);
+  const auto maps = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                        .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const SD::Sample_set set = SD::sample_surface(points, maps);
+  EXPECT_EQ(set.support.size(), 800u);
+  EXPECT_EQ(set.drawn, 800u);
+  std::vector<SD::Symmetry<sd_test::K, std::size_t> > found;
+  EXPECT_NO_THROW(SD::detect_symmetries(points, std::back_inserter(found), maps));
+  for(const auto& s : found)
+    for(std::size_t id : s.region())
+      ASSERT_LT(id, points.size());
 }
 
 // ---- pairing ---------------------------------------------------------------

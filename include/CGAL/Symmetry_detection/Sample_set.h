@@ -83,7 +83,8 @@ struct Sample_set
   };
   Noise noise; ///< the input's noise
   /// a denser sampling of the surface, drawn like the samples (the support of the jet
-  /// fits), kept to measure how well a transformation maps patches onto the surface
+  /// fits), kept to measure how well a transformation maps patches onto the surface;
+  /// each position once
   std::vector<Eigen::Vector3d> support;
 };
 

@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/parameters.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/random.h>
+#include <CGAL/Symmetry_detection/internal/distinct_positions.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
 
@@ -191,15 +192,18 @@ public:
     std::vector<Pairing_kernel::Point_3> points;
     normalised.reserve(samples.support.size());
     points.reserve(samples.support.size());
-    for(const Eigen::Vector3d& p : samples.support) {
+    for(const Eigen::Vector3d& p : samples.support)
       normalised.push_back((p - c) / scale);
-      points.push_back(to_point(normalised.back()));
-    }
+    // (each position once in the tree, see distinct_positions(): distinct
+    // support points may round to one once normalised)
+    for(std::size_t i : distinct_positions(normalised.size(), [&](std::size_t i) { return normalised[i]; }))
+      points.push_back(to_point(normalised[i]));
     m_tree.insert(points.begin(), points.end());
     m_tree.build();
     const double normalised_area = samples.area / (scale * scale);
     const double noise = samples.noise.level / scale;
-    const double spacing = std::sqrt(normalised_area / static_cast<double>(points.size()) + 4. * noise * noise);
+    const double spacing =
+        std::sqrt(normalised_area / static_cast<double>(normalised.size()) + 4. * noise * noise);
     m_accepted = alignment_tolerance * spacing;
     // The patch test's nearest support points come from a grid of cells of 4
     // accepted distances where a mapped point is near the surface (the same

@@ -10,6 +10,7 @@
 #include <CGAL/Symmetry_detection/internal/random.h>
 
 #include <CGAL/Symmetry_detection/internal/component_density.h>
+#include <CGAL/Symmetry_detection/internal/distinct_positions.h>
 #include <CGAL/Symmetry_detection/internal/feature_corners.h>
 #include <CGAL/Symmetry_detection/internal/jet_frames.h>
 #include <CGAL/Symmetry_detection/internal/precondition.h>
@@ -437,16 +438,18 @@ Sample_set sample_surface(const PolygonMesh& mesh,
     s.point = draw(s.face);
   result.drawn = n_samples;
 
-  // dense support for the jet fits
+  // dense support for the jet fits (each position once: a degenerate face
+  // may give the same draw again, see distinct_positions())
   const std::size_t n_support = p.support_size();
-  std::vector<internal::Jet_point> support;
-  support.reserve(n_support);
-  result.support.reserve(n_support);
-  for(std::size_t i = 0; i < n_support; ++i) {
+  std::vector<Eigen::Vector3d> drawn_support(n_support);
+  for(Eigen::Vector3d& q : drawn_support) {
     std::size_t face;
-    const Eigen::Vector3d q = draw(face);
-    support.push_back(internal::to_jet_point(q));
-    result.support.push_back(q);
+    q = draw(face);
+  }
+  std::vector<internal::Jet_point> support;
+  for(std::size_t i : internal::distinct_positions(n_support, [&](std::size_t i) { return drawn_support[i]; })) {
+    support.push_back(internal::to_jet_point(drawn_support[i]));
+    result.support.push_back(drawn_support[i]);
   }
   internal::Jet_tree tree(support.begin(), support.end());
   tree.build();
@@ -488,7 +491,9 @@ proportional to their area, and `Sample::face` is the index of the point in
 `points` (in iteration order). A point set has no edges, hence no corner
 samples (`sharp_angle` is not used). The noise is also measured at the
 points as at a mesh's vertices (at most 256 of them, on the support), and
-that level is taken if it is larger, as is: the samples are points.
+that level is taken if it is larger, as is: the samples are points. At most
+as many samples are drawn as there are support points (`number_of_samples`
+draws of a smaller set would repeat its points).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 `CGAL::Parallel_if_available_tag`; the result does not depend on it.
@@ -527,10 +532,12 @@ Sample_set sample_surface(const PointRange& points,
   std::vector<Eigen::Vector3d> position, normal;
   internal::point_set_coordinates(points, np, position, normal);
 
-  // the support: every point, or a seeded random subset (partial Fisher-Yates)
+  // the support: every point, or a seeded random subset (partial
+  // Fisher-Yates), of the points at distinct positions (the first of the
+  // points at each: see distinct_positions())
   internal::Random_generator rng(p.seed);
-  std::vector<std::size_t> ids(position.size());
-  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  std::vector<std::size_t> ids =
+      internal::distinct_positions(position.size(), [&](std::size_t i) { return position[i]; });
   if(ids.size() > p.support_size()) {
     for(std::size_t k = 0; k < p.support_size(); ++k)
       std::swap(ids[k], ids[k + rng.index(ids.size() - k)]);
@@ -578,10 +585,14 @@ Sample_set sample_surface(const PointRange& points,
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(result.scale > 0,
       "sample_surface: the point set is degenerate (zero extent)");
 
-  // samples among the support points, in proportion to their area
-  std::vector<Sample> drawn(p.n_samples);
-  std::vector<Eigen::Vector3d> orientation(p.n_samples);
-  for(std::size_t k = 0; k < p.n_samples; ++k) {
+  // samples among the support points, in proportion to their area; no more
+  // than there are points: more draws would only repeat them, and the pairs
+  // of repeats cost as the square of the draws (59 points took 8.5 s, for
+  // a million votes)
+  const std::size_t n_samples = (std::min)(p.n_samples, ids.size());
+  std::vector<Sample> drawn(n_samples);
+  std::vector<Eigen::Vector3d> orientation(n_samples);
+  for(std::size_t k = 0; k < n_samples; ++k) {
     const double x = rng.uniform() * result.area;
     const std::size_t i = (std::min<std::size_t>)(std::upper_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin(),
                                                   ids.size() - 1);
@@ -589,7 +600,7 @@ Sample_set sample_surface(const PointRange& points,
     drawn[k].face = ids[i];
     orientation[k] = normal[ids[i]];
   }
-  result.drawn = p.n_samples;
+  result.drawn = n_samples;
   // the points' noise measured as a mesh's vertices' is, if larger (the
   // samples are points: not scaled): on a gear's noisy vertices at a
   // quarter of an edge, the samples' fits see its teeth and measure none

@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_EXTRACT_SYMMETRY_H
 
 #include <CGAL/Symmetry_detection/internal/symmetry_record.h>
+#include <CGAL/Symmetry_detection/internal/distinct_positions.h>
 #include <CGAL/Symmetry_detection/internal/point_grid.h>
 #include <CGAL/Symmetry_detection/internal/progress.h>
 #include <CGAL/Symmetry_detection/internal/run_both.h>
@@ -144,9 +145,9 @@ public:
           }
           if(!go_on())
             return;
+          // (the first face of each centroid: see distinct_positions())
           std::vector<Centroid_entry> entries;
-          entries.reserve(m_centroids.size());
-          for(std::size_t f = 0; f < m_centroids.size(); ++f)
+          for(std::size_t f : distinct_positions(m_centroids.size(), [&](std::size_t f) { return m_centroids[f]; }))
             entries.emplace_back(Kernel::Point_3(m_centroids[f].x(), m_centroids[f].y(), m_centroids[f].z()), f);
           m_centroid_tree.insert(entries.begin(), entries.end());
           m_centroid_tree.build();
@@ -474,8 +475,9 @@ public:
     : m_points(std::move(points)), m_normals(std::move(normals)), m_areas(m_points.size(), 0.),
       m_neighbors(m_points.size() * k, m_points.size())
   {
+    // (the first of the points at each position: see distinct_positions())
     std::vector<Entry> entries;
-    for(std::size_t i = 0; i < m_points.size(); ++i)
+    for(std::size_t i : distinct_positions(m_points.size(), [&](std::size_t i) { return m_points[i]; }))
       entries.emplace_back(to_point(m_points[i]), i);
     m_tree.insert(entries.begin(), entries.end());
     m_tree.build();
@@ -512,7 +514,7 @@ public:
         // by 0.5 degree, one way)
         m_points = std::move(smoothed.centroids);
         entries.clear();
-        for(std::size_t i = 0; i < m_points.size(); ++i)
+        for(std::size_t i : distinct_positions(m_points.size(), [&](std::size_t i) { return m_points[i]; }))
           entries.emplace_back(to_point(m_points[i]), i);
         m_tree.clear();
         m_tree.insert(entries.begin(), entries.end());

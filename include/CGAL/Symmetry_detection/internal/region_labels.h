@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_INTERNAL_REGION_LABELS_H
 
 #include <CGAL/Symmetry_detection/Symmetry.h>
+#include <CGAL/Symmetry_detection/internal/distinct_positions.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -159,8 +160,11 @@ struct Labelled_points
     if(points.empty())
       return;
     const Position_map position(points.data());
-    std::vector<std::size_t> ids(points.size());
-    std::iota(ids.begin(), ids.end(), std::size_t(0));
+    // (the first of the points at each position: see distinct_positions())
+    const std::vector<std::size_t> ids = distinct_positions(points.size(), [&](std::size_t i) {
+      return Eigen::Vector3d(CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()),
+                             CGAL::to_double(points[i].z()));
+    });
     const typename Search::Tree tree(ids.begin(), ids.end(), typename Search::Splitter(), Traits(position));
     labels.label(points.size(), [&](std::size_t k, std::size_t e) {
       const Search search(tree, symmetries[k].transformation().transform(points[e]), 1, 0, true,
