@@ -413,20 +413,38 @@ TEST(SampleSurface, OneTriangleIsBoundedAndFlat)
   EXPECT_EQ(set.pruned_flat + set.pruned_degenerate, 50u);
 }
 
+namespace {
+
+typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
+
+// the vertices of a torus of nu x nv vertices, with their normals
+std::vector<Point_with_normal> torus_points(int nu, int nv)
+{
+  Mesh torus = sd_test::torus(2., 0.7, nu, nv);
+  auto normals = torus.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(torus, normals);
+  std::vector<Point_with_normal> points;
+  for(auto v : torus.vertices())
+    points.emplace_back(torus.point(v), normals[v]);
+  return points;
+}
+
+// their point and normal maps
+auto point_with_normal_maps()
+{
+  return SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+      .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+}
+
+} // namespace
+
 TEST(SampleSurface, SmallPointSetIsDrawnAtMostOncePerPoint)
 {
   // 200 points with normals: 2000 draws among them would only repeat them
   // (and the pairs of repeats cost as their square)
-  Mesh torus = sd_test::torus(2., 0.7, 20, 10);
-  auto normals = torus.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
-  CGAL::Polygon_mesh_processing::compute_vertex_normals(torus, normals);
-  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
-  std::vector<Point_with_normal> points;
-  for(auto v : torus.vertices())
-    points.emplace_back(torus.point(v), normals[v]);
+  const std::vector<Point_with_normal> points = torus_points(20, 10);
   ASSERT_EQ(points.size(), 200u);
-  const auto maps = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                        .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const auto maps = point_with_normal_maps();
   const SD::Sample_set all = SD::sample_surface(points, maps);
   EXPECT_EQ(all.drawn, 200u);
   EXPECT_LE(all.samples.size(), 200u);
@@ -440,17 +458,10 @@ TEST(SampleSurface, CoincidentPointsAreOneSupportPoint)
   // trees grow a level per copy (their recursive construction overflowed
   // the stack), so each position is one support point, and the detection's
   // trees hold it once too
-  Mesh torus = sd_test::torus(2., 0.7, 40, 20);
-  auto normals = torus.add_property_map<Mesh::Vertex_index, sd_test::K::Vector_3>("v:normal").first;
-  CGAL::Polygon_mesh_processing::compute_vertex_normals(torus, normals);
-  typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;
-  std::vector<Point_with_normal> points;
-  for(auto v : torus.vertices())
-    points.emplace_back(torus.point(v), normals[v]);
+  std::vector<Point_with_normal> points = torus_points(40, 20);
   ASSERT_EQ(points.size(), 800u);
   points.insert(points.end(), 100000, points[17]);
-  const auto maps = SDP::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                        .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const auto maps = point_with_normal_maps();
   const SD::Sample_set set = SD::sample_surface(points, maps);
   EXPECT_EQ(set.support.size(), 800u);
   EXPECT_EQ(set.drawn, 800u);

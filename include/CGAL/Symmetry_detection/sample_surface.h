@@ -483,9 +483,9 @@ normals (a scan, or the output of `CGAL::jet_estimate_normals()` and
 Each point stands for the area of the disk that holds its 8 nearest
 neighbours (\f$ \pi r_8^2 / 8 \f$), which makes the scale, the centroid and
 the samples independent of the scan's density. The support of the jet fits
-is the point set itself, or a seeded random subset of
-\f$ \max(30000, 8 n) \f$ of its points for larger sets (\f$ n \f$ the number
-of samples), so that the fits cover the same relative neighbourhood as on a
+is the point set itself (each position once: the first of coincident
+points), or a seeded random subset of \f$ \max(30000, 8 n) \f$ of those
+points for larger sets (\f$ n \f$ the number of samples), so that the fits cover the same relative neighbourhood as on a
 mesh. Samples are drawn among the support points with probability
 proportional to their area, and `Sample::face` is the index of the point in
 `points` (in iteration order). A point set has no edges, hence no corner
