@@ -863,6 +863,46 @@ TEST(ClusterTransformations, VoteIndexReportsEachVoteOnceAndStridesDenseBalls)
   }
 }
 
+TEST(ClusterTransformations, ManyIdenticalVotesAreOneKeyOfTheIndex)
+{
+  // 200,000 votes of one translation (an exact lattice's corners vote so)
+  // among 2,000 scattered ones: a k-d tree grows a level per copy of a key,
+  // and this one overflowed the stack
+  sd_test::Random rnd(47);
+  SD::Transformation_cloud cloud;
+  Eigen::Matrix<double, 7, 1> same;
+  same << 0, 0, 0, 0.25, 0, 0, 0;
+  auto vote = [&](const Eigen::Matrix<double, 7, 1>& l) {
+    SD::Transformation t;
+    t.matrix = SD::Sim3_log_map<>().exp(l);
+    t.log = l;
+    cloud.transformations.push_back(t);
+  };
+  for(int k = 0; k < 200000; ++k)
+    vote(same);
+  for(int k = 0; k < 2000; ++k) {
+    Eigen::Matrix<double, 7, 1> l = Eigen::Matrix<double, 7, 1>::Zero();
+    l.head<3>() = rnd.in_ball(1.);
+    l.segment<3>(3) = rnd.in_ball(1.);
+    vote(l);
+  }
+  const auto seq = SD::cluster_transformations(cloud);
+  const auto par = SD::cluster_transformations<CGAL::Parallel_if_available_tag>(cloud);
+  ASSERT_FALSE(seq.empty());
+  ASSERT_EQ(seq.size(), par.size());
+  for(std::size_t k = 0; k < seq.size(); ++k)
+    ASSERT_EQ(seq[k].members, par[k].members);
+  EXPECT_EQ((seq[0].center - same).norm(), 0.);
+  ASSERT_EQ(seq[0].members.size(), 200000u);
+  for(std::size_t k = 0; k < 200000; ++k)
+    ASSERT_EQ(seq[0].members[k], k) << "each vote once, in vote order";
+  // the index reports every vote of a shared key, each once
+  std::vector<Eigen::Matrix<double, 7, 1> > logs(1000, same);
+  std::vector<std::size_t> ids(logs.size());
+  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  EXPECT_EQ(SD::internal::Vote_index(logs, ids, 1., 1.).near(same, 0.01), ids);
+}
+
 TEST(ClusterTransformations, ContinuumOfNearSymmetriesIsBoundedAndKeepsTheTrueMode)
 {
   // A flat-like continuum: 150,000 votes of one noisy rotation whose

@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_DETECTION_CLUSTER_TRANSFORMATIONS_H
 
 #include <CGAL/Symmetry_detection/Adjoint_invariant_metric.h>
+#include <CGAL/Symmetry_detection/internal/distinct_positions.h>
 #include <CGAL/Symmetry_detection/internal/pluggable_parameters.h>
 #include <CGAL/Symmetry_detection/pair_samples.h>
 #include <CGAL/Symmetry_detection/parameters.h>
@@ -65,7 +66,9 @@ namespace internal {
 // Level k holds every 4^k-th vote, so that a ball holding many votes (a
 // continuum of near-symmetries: a flat, a cylinder, a wavy sheet, where the
 // metric does not separate translations across the rotation's axis) is
-// answered from an evenly strided subset of at most `cap` of them.
+// answered from an evenly strided subset of at most `cap` of them. A tree
+// holds a key of many votes once, for all of them (see distinct_positions():
+// 200,000 votes of one key overflowed the stack).
 struct Vote_index
 {
   struct Key
@@ -82,7 +85,13 @@ struct Vote_index
   typedef CGAL::Search_traits<double, Key, const double*, Construct_iterator, CGAL::Dimension_tag<4> > Traits;
   typedef CGAL::Kd_tree<Traits> Tree;
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
-  std::vector<std::unique_ptr<Tree> > levels;
+  // a tree of keys; the votes of its entry k are ids[start[k]] to ids[start[k + 1]] (in vote order)
+  struct Level
+  {
+    std::unique_ptr<Tree> tree;
+    std::vector<std::size_t> start, ids;
+  };
+  std::vector<Level> levels;
   double sqrt_alpha, sqrt_gamma;
   std::size_t cap;
 
@@ -101,12 +110,48 @@ struct Vote_index
       std::vector<Key> keys;
       for(std::size_t k = 0; k < ids.size(); k += stride)
         keys.push_back(key(logs[ids[k]], 1., ids[k]));
-      levels.push_back(std::make_unique<Tree>(keys.begin(), keys.end()));
-      if(!keys.empty()) // (CGAL's build binds a reference to the first of no points: undefined)
-        levels.back()->build();
+      levels.push_back(level_of(keys));
       if(keys.size() <= cap)
         break;
     }
+  }
+
+  // Past this many votes of one key, the key is held once in a tree, for all
+  // of them; fewer copies deepen it by as many levels, which is harmless,
+  // and keep it as it was (the order of a ball's votes is that of its sums).
+  static constexpr std::size_t shared_key = 16;
+
+  // the level of `keys` (their ids: votes), a key of many votes once in its tree
+  static Level level_of(const std::vector<Key>& keys)
+  {
+    const std::vector<std::size_t> first =
+        first_of_equal_keys<4>(keys.size(), [&](std::size_t i) { return keys[i].x; });
+    std::vector<std::size_t> copies(keys.size(), 0);
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      ++copies[first[i]];
+    // the tree's entries in vote order: a vote, or the first vote of a shared key
+    Level level;
+    std::vector<Key> entries;
+    std::vector<std::size_t> entry_of(keys.size());
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      if(copies[first[i]] <= shared_key || first[i] == i) {
+        entry_of[i] = entries.size();
+        entries.push_back(Key{keys[i].x, entries.size()});
+      } else {
+        entry_of[i] = entry_of[first[i]];
+      }
+    level.start.assign(entries.size() + 1, 0);
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      ++level.start[entry_of[i] + 1];
+    std::partial_sum(level.start.begin(), level.start.end(), level.start.begin());
+    level.ids.resize(keys.size());
+    std::vector<std::size_t> next(level.start.begin(), level.start.end() - 1);
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      level.ids[next[entry_of[i]]++] = keys[i].id;
+    level.tree = std::make_unique<Tree>(entries.begin(), entries.end());
+    if(!entries.empty()) // (CGAL's build binds a reference to the first of no points: undefined)
+      level.tree->build();
+    return level;
   }
 
   // Calls f(id) for the votes of level `level` whose lower bound to x or -x
@@ -114,27 +159,26 @@ struct Vote_index
   template <class Log, class F>
   std::size_t visit(const Log& x, double radius, std::size_t level, const F& f) const
   {
-    if(levels[level]->empty()) // (a search would build it)
+    const Level& at = levels[level];
+    if(at.tree->empty()) // (a search would build it)
       return 0;
     const Key plus = key(x, 1., 0), minus = key(x, -1., 0);
     const double r2 = radius * radius;
     std::size_t count = 0;
     const auto in_plus = [&](const Key& k) {
-      ++count;
-      f(k.id);
+      for(std::size_t j = at.start[k.id]; j < at.start[k.id + 1]; ++j, ++count)
+        f(at.ids[j]);
     };
     const auto in_minus = [&](const Key& k) {
       double d = 0; // in both balls: reported already
       for(int i = 0; i < 4; ++i)
         d += CGAL::square(k.x[i] - plus.x[i]);
-      if(d > r2) {
-        ++count;
-        f(k.id);
-      }
+      if(d > r2)
+        in_plus(k);
     };
     // (a reference: the tree assigns its output iterator, lambdas are not assignable)
-    levels[level]->search(boost::make_function_output_iterator(std::cref(in_plus)), Sphere(plus, radius, 0.));
-    levels[level]->search(boost::make_function_output_iterator(std::cref(in_minus)), Sphere(minus, radius, 0.));
+    at.tree->search(boost::make_function_output_iterator(std::cref(in_plus)), Sphere(plus, radius, 0.));
+    at.tree->search(boost::make_function_output_iterator(std::cref(in_minus)), Sphere(minus, radius, 0.));
     return count;
   }
 

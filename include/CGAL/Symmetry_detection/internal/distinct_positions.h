@@ -7,8 +7,11 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
-#include <numeric>
+#include <cstdint>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -16,6 +19,30 @@ namespace Symmetry_detection {
 namespace internal {
 
 /// \cond SKIP_IN_MANUAL
+
+// For each i in [0, n), the first j with a key equal to i's (`key(i)`, a
+// std::array<double, D>). Equal means the same bits once -0 is read as 0:
+// a total order, so that keys that are not numbers (a degenerate input's
+// votes) neither break the sort nor escape the grouping.
+template <std::size_t D, class Key>
+std::vector<std::size_t> first_of_equal_keys(std::size_t n, const Key& key)
+{
+  typedef std::array<std::uint64_t, D> Bits;
+  std::vector<std::pair<Bits, std::size_t> > sorted(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::array<double, D> x = key(i);
+    for(std::size_t d = 0; d < D; ++d) {
+      const double v = x[d] == 0 ? 0. : x[d];
+      std::memcpy(&sorted[i].first[d], &v, sizeof v);
+    }
+    sorted[i].second = i;
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::size_t> first(n);
+  for(std::size_t r = 0; r < n; ++r)
+    first[sorted[r].second] = r > 0 && sorted[r].first == sorted[r - 1].first ? first[sorted[r - 1].second] : sorted[r].second;
+  return first;
+}
 
 // The indices in [0, n) of the first of each set of equal positions
 // (`position(i)`, an Eigen::Vector3d), in increasing order. CGAL's k-d trees
@@ -29,25 +56,13 @@ namespace internal {
 template <class Position>
 std::vector<std::size_t> distinct_positions(std::size_t n, const Position& position)
 {
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  auto less = [&](std::size_t a, std::size_t b) {
-    const Eigen::Vector3d &p = position(a), &q = position(b);
-    if(p.x() != q.x())
-      return p.x() < q.x();
-    if(p.y() != q.y())
-      return p.y() < q.y();
-    if(p.z() != q.z())
-      return p.z() < q.z();
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
-  std::vector<char> first(n, 0);
-  for(std::size_t r = 0; r < n; ++r)
-    first[order[r]] = r == 0 || position(order[r]) != position(order[r - 1]);
+  const std::vector<std::size_t> first = first_of_equal_keys<3>(n, [&](std::size_t i) {
+    const Eigen::Vector3d& p = position(i);
+    return std::array<double, 3>{{p.x(), p.y(), p.z()}};
+  });
   std::vector<std::size_t> kept;
   for(std::size_t i = 0; i < n; ++i)
-    if(first[i])
+    if(first[i] == i)
       kept.push_back(i);
   return kept;
 }
