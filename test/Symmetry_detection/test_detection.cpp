@@ -221,6 +221,32 @@ TEST(SampleSurface, TriangleSoupIsConnectedThroughSharedPositions)
   EXPECT_DOUBLE_EQ(density[1], 25.);
 }
 
+TEST(SampleSurface, CornerPositionsOfAMeshAreThoseOfItsCorners)
+{
+  // a torus, two of its triangles again as a soup (vertices of their own at
+  // its positions) and an isolated vertex: the positions numbered from the
+  // mesh's vertices are those numbered from its triangles' corners
+  Mesh m = sd_test::torus(1., 0.3, 24, 12);
+  std::vector<Mesh::Vertex_index> soup;
+  for(Mesh::Face_index f : {Mesh::Face_index(3), Mesh::Face_index(40)})
+    for(Mesh::Vertex_index v : vertices_around_face(m.halfedge(f), m))
+      soup.push_back(m.add_vertex(m.point(v)));
+  m.add_face(soup[0], soup[1], soup[2]);
+  m.add_face(soup[3], soup[4], soup[5]);
+  m.add_vertex(Mesh::Point(9, 9, 9));
+  std::vector<SD::internal::Mesh_triangle> triangles;
+  std::vector<std::array<Eigen::Vector3d, 3> > corners;
+  std::vector<double> areas;
+  std::optional<SD::internal::Corner_positions> positions;
+  SD::internal::Progress progress = SD::internal::Progress::of(CGAL::parameters::default_values());
+  ASSERT_TRUE(SD::internal::mesh_triangles(m, get(CGAL::vertex_point, m), progress, triangles, corners, areas, positions));
+  const SD::internal::Corner_positions by_corners(corners);
+  EXPECT_EQ(positions->size(), 24u * 12u);
+  EXPECT_EQ(positions->id, by_corners.id);
+  EXPECT_EQ(positions->corner, by_corners.corner);
+  EXPECT_EQ(positions->start, by_corners.start);
+}
+
 TEST(SurfaceBoundary, EdgesOfOneTriangleOnlyComparedByPosition)
 {
   typedef SD::internal::Surface_index::Mesh Index_mesh;

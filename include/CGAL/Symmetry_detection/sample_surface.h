@@ -16,6 +16,7 @@
 #include <CGAL/Symmetry_detection/internal/precondition.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -28,6 +29,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <numeric>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -142,16 +144,28 @@ struct Mesh_triangle
 };
 
 // The triangles of `mesh` in the order of `faces(mesh)`, their corners and
-// areas, checked (triangles with finite coordinates, at least one); false
-// once `progress` says the work is cancelled (asked every 65,536 faces: a
-// million faces take a second to reach the first fit).
+// areas, checked (triangles with finite coordinates, at least one), and
+// their corners' positions (`Corner_positions`); false once `progress`
+// says the work is cancelled (asked every 65,536 faces: a million faces
+// take a second to reach the first fit).
 template <class PolygonMesh, class VertexPointMap>
 bool mesh_triangles(const PolygonMesh& mesh, VertexPointMap vpm, Progress& progress, std::vector<Mesh_triangle>& triangles,
-                    std::vector<std::array<Eigen::Vector3d, 3> >& corners, std::vector<double>& areas)
+                    std::vector<std::array<Eigen::Vector3d, 3> >& corners, std::vector<double>& areas,
+                    std::optional<Corner_positions>& positions)
 {
   triangles.reserve(static_cast<std::size_t>(num_faces(mesh)));
   corners.reserve(triangles.capacity());
   areas.reserve(triangles.capacity());
+  auto number = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<std::size_t>(num_vertices(mesh)));
+  for(auto v : vertices(mesh)) {
+    const auto& q = get(vpm, v);
+    put(number, v, points.size());
+    points.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  }
+  std::vector<std::size_t> corner_vertex;
+  corner_vertex.reserve(3 * triangles.capacity());
   for(auto f : faces(mesh)) {
     if(triangles.size() % 65536 == 65535 && !progress(0.))
       return false;
@@ -161,8 +175,8 @@ bool mesh_triangles(const PolygonMesh& mesh, VertexPointMap vpm, Progress& progr
       CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n < 3,
           "sample_surface: the mesh has a face that is not a triangle (triangulate it first, e.g. with "
           "PMP::triangulate_faces())");
-      const auto& q = get(vpm, v);
-      p[n++] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+      corner_vertex.push_back(get(number, v));
+      p[n++] = points[corner_vertex.back()];
     }
     CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(n == 3, "sample_surface: the mesh has a face with fewer than 3 vertices");
     CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(p[0].allFinite() && p[1].allFinite() && p[2].allFinite(),
@@ -175,6 +189,7 @@ bool mesh_triangles(const PolygonMesh& mesh, VertexPointMap vpm, Progress& progr
     areas.push_back(0.5 * twice_area);
   }
   CGAL_SYMMETRY_DETECTION_PRECONDITION_MSG(!triangles.empty(), "sample_surface: the mesh has no face");
+  positions.emplace(corner_vertex, points);
   return true;
 }
 
@@ -419,10 +434,11 @@ Sample_set sample_surface(const PolygonMesh& mesh,
   std::vector<internal::Mesh_triangle> triangles;
   std::vector<std::array<Eigen::Vector3d, 3> > corners; // of the triangles, for their components
   std::vector<double> areas;
-  if(!internal::mesh_triangles(mesh, vpm, progress, triangles, corners, areas))
+  std::optional<internal::Corner_positions> corner_positions;
+  if(!internal::mesh_triangles(mesh, vpm, progress, triangles, corners, areas, corner_positions))
     return Sample_set();
   Sample_set result;
-  const internal::Corner_positions positions(corners);
+  const internal::Corner_positions& positions = *corner_positions;
   if(!progress(0.02))
     return Sample_set();
   const std::vector<double> density = internal::triangle_densities(internal::triangle_components(positions), areas);

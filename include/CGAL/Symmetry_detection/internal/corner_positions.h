@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -31,33 +32,64 @@ struct Corner_positions
 
   explicit Corner_positions(const std::vector<std::array<Eigen::Vector3d, 3> >& triangles)
   {
-    struct Entry
-    {
-      std::array<double, 3> position;
-      std::size_t corner;
-    };
-    std::vector<Entry> sorted;
-    sorted.reserve(3 * triangles.size());
-    for(std::size_t t = 0; t < triangles.size(); ++t)
-      for(std::size_t k = 0; k < 3; ++k)
-        sorted.push_back({{triangles[t][k].x(), triangles[t][k].y(), triangles[t][k].z()}, 3 * t + k});
-    std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
-      return a.position != b.position ? a.position < b.position : a.corner < b.corner;
-    });
-    id.assign(sorted.size(), 0);
-    corner.reserve(sorted.size());
-    for(std::size_t r = 0; r < sorted.size(); ++r) {
-      if(r == 0 || sorted[r].position != sorted[r - 1].position)
-        start.push_back(r);
-      id[sorted[r].corner] = start.size() - 1;
-      corner.push_back(sorted[r].corner);
-    }
-    start.push_back(sorted.size());
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(3 * triangles.size());
+    for(const std::array<Eigen::Vector3d, 3>& t : triangles)
+      points.insert(points.end(), t.begin(), t.end());
+    std::vector<std::size_t> vertex(points.size());
+    std::iota(vertex.begin(), vertex.end(), std::size_t(0));
+    build(vertex, points);
+  }
+
+  // The same, corner c being at points[vertex[c]] (a mesh's vertices: half
+  // as many as its faces, so a sixth of the corners to sort, which took
+  // 0.67 s of a million faces, out of reach of cancellation). Points that
+  // are no corner are left out.
+  Corner_positions(const std::vector<std::size_t>& vertex, const std::vector<Eigen::Vector3d>& points)
+  {
+    build(vertex, points);
   }
 
   std::size_t size() const { return start.size() - 1; }
   // the first corner (in triangle order) at position i
   std::size_t first(std::size_t i) const { return corner[start[i]]; }
+
+private:
+  void build(const std::vector<std::size_t>& vertex, const std::vector<Eigen::Vector3d>& points)
+  {
+    std::vector<char> used(points.size(), 0);
+    for(std::size_t v : vertex)
+      used[v] = 1;
+    struct Entry
+    {
+      std::array<double, 3> position;
+      std::size_t point;
+    };
+    std::vector<Entry> sorted;
+    for(std::size_t v = 0; v < points.size(); ++v)
+      if(used[v])
+        sorted.push_back({{points[v].x(), points[v].y(), points[v].z()}, v});
+    std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
+      return a.position != b.position ? a.position < b.position : a.point < b.point;
+    });
+    std::vector<std::size_t> position_of(points.size(), 0);
+    std::size_t n = 0;
+    for(std::size_t r = 0; r < sorted.size(); ++r) {
+      if(r > 0 && sorted[r].position != sorted[r - 1].position)
+        ++n;
+      position_of[sorted[r].point] = n;
+    }
+    // the corners grouped by position, in corner order (a counting sort)
+    id.resize(vertex.size());
+    start.assign(sorted.empty() ? 1 : n + 2, 0);
+    for(std::size_t c = 0; c < vertex.size(); ++c)
+      ++start[(id[c] = position_of[vertex[c]]) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    corner.resize(vertex.size());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for(std::size_t c = 0; c < vertex.size(); ++c)
+      corner[next[id[c]]++] = c;
+  }
 };
 
 /// \endcond
