@@ -766,6 +766,51 @@ TEST(PairSamples, PointGridGivesTheNearestPointWithinItsCell)
             1e300);
 }
 
+TEST(PairSamples, PatchErrorIsExactWhereCellsAreCrowded)
+{
+  // Support points on a unit sphere and, far denser, on a short segment: the
+  // patch test of a grid whose crowded cells are left to the tree gives the
+  // result of the whole grid's and of brute force (the mean distance when
+  // within the threshold, infinity otherwise)
+  sd_test::Random rnd(49);
+  std::vector<Eigen::Vector3d> support;
+  std::vector<SD::internal::Pairing_kernel::Point_3> points;
+  for(int k = 0; k < 4000; ++k) {
+    support.push_back(k % 2 == 0 ? rnd.unit_vector() : Eigen::Vector3d(rnd.uniform(0.9, 1.1), 0., 0.));
+    points.push_back(SD::internal::to_point(support.back()));
+  }
+  const SD::internal::Pairing_search::Tree tree(points.begin(), points.end());
+  const double threshold = 0.02;
+  const SD::internal::Point_grid whole(support, 4. * threshold), crowded(support, 4. * threshold, 16);
+  std::size_t accepted = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    std::vector<Eigen::Vector3d> patch;
+    for(std::size_t k = 0; k < SD::internal::patch_size; ++k)
+      patch.push_back(support[(37 * trial + 331 * k) % support.size()]);
+    Eigen::Matrix4d A = Eigen::Matrix4d::Identity();
+    A.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.02 * (trial % 5), rnd.unit_vector()).toRotationMatrix();
+    A.topRightCorner<3, 1>() = 0.01 * (trial % 3) * rnd.unit_vector();
+    double brute = 0;
+    for(const Eigen::Vector3d& p : patch) {
+      const Eigen::Vector3d q = A.topLeftCorner<3, 3>() * p + A.topRightCorner<3, 1>();
+      double d2 = std::numeric_limits<double>::infinity();
+      for(const Eigen::Vector3d& x : support)
+        d2 = std::min(d2, (q - x).squaredNorm());
+      brute += std::sqrt(d2) / double(patch.size());
+    }
+    const double with_crowded = SD::internal::patch_error(patch, A, crowded, tree, threshold);
+    ASSERT_EQ(with_crowded, SD::internal::patch_error(patch, A, whole, tree, threshold)) << "trial " << trial;
+    if(brute <= threshold * (1 - 1e-9)) {
+      ASSERT_NEAR(with_crowded, brute, 1e-12) << "trial " << trial;
+      ++accepted;
+    } else if(brute > threshold * (1 + 1e-9)) {
+      ASSERT_EQ(with_crowded, std::numeric_limits<double>::infinity()) << "trial " << trial;
+    }
+  }
+  EXPECT_GE(accepted, 50u);
+  EXPECT_LE(accepted, 350u);
+}
+
 // ---- mean shift --------------------------------------------------------------
 
 namespace {

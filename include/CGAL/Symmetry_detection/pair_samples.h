@@ -103,7 +103,8 @@ constexpr std::size_t patch_size = 12;
 // a point farther than the grid's cell counts as that far (a lower bound)
 // until the whole patch is seen, and only then gets its exact distance from
 // the tree: a wrong alignment fails at its first, farthest points, whose tree
-// queries were half of the test's time on refined_elephant.off. The bound
+// queries were half of the test's time on refined_elephant.off. A point in
+// a crowded cell gets its exact distance from the tree at once. The bound
 // rejects only what the exact sum would, and the sum is taken in patch
 // order, so the result is that of the exact test.
 inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen::Matrix4d& A, const Point_grid& grid,
@@ -115,20 +116,26 @@ inline double patch_error(const std::vector<Eigen::Vector3d>& patch, const Eigen
   std::array<double, patch_size> distance; // negative: farther than h
   std::array<Eigen::Vector3d, patch_size> mapped;
   double lower = 0;
+  auto exact = [&tree](const Eigen::Vector3d& q) {
+    Pairing_search search(tree, to_point(q), 1);
+    return std::sqrt(search.begin()->second);
+  };
   for(std::size_t k = 0; k < patch.size(); ++k) {
     mapped[k] = A.topLeftCorner<3, 3>() * patch[k] + A.topRightCorner<3, 1>();
-    const double d2 = grid.squared_distance_within_cell_size(mapped[k]);
-    distance[k] = d2 <= h * h ? std::sqrt(d2) : -1.;
-    lower += d2 <= h * h ? distance[k] : h;
+    std::size_t index;
+    const double d2 = grid.nearest_within_cell_size(mapped[k], index);
+    if(index == Point_grid::unknown) // a crowded cell (a degenerate support): the tree's distance
+      distance[k] = exact(mapped[k]);
+    else
+      distance[k] = d2 <= h * h ? std::sqrt(d2) : -1.;
+    lower += distance[k] >= 0 ? distance[k] : h;
     if(lower > budget)
       return std::numeric_limits<double>::infinity();
   }
   double sum = 0;
   for(std::size_t k = 0; k < patch.size(); ++k) {
-    if(distance[k] < 0) {
-      Pairing_search search(tree, to_point(mapped[k]), 1);
-      distance[k] = std::sqrt(search.begin()->second);
-    }
+    if(distance[k] < 0)
+      distance[k] = exact(mapped[k]);
     sum += distance[k];
     if(sum > budget)
       return std::numeric_limits<double>::infinity();
@@ -183,6 +190,11 @@ inline Eigen::Matrix4d shape_mirror(const Sample_set& samples)
 class Pairing_support
 {
 public:
+  // Beyond this many points in a cell, a query asks the tree: the support
+  // of a degenerate surface (a fuzzed triangle soup on a few lines) crowds
+  // a few cells, whose scans took a minute of pairing.
+  static constexpr std::size_t crowded_cell = 256;
+
   template <class ConcurrencyTag>
   Pairing_support(const Sample_set& samples, double alignment_tolerance, ConcurrencyTag)
   {
@@ -210,7 +222,7 @@ public:
     // distances as the tree's). Cells of 1, 2, 4, 8 distances: pairing on
     // refined_elephant.off in 3.38, 3.20, 2.30, 2.26 s (tree alone: 3.27 s);
     // 8 doubles it on blade.off, whose flat parts fill the cells.
-    m_grid = Point_grid(normalised, 4. * alignment_tolerance * spacing);
+    m_grid = Point_grid(normalised, 4. * alignment_tolerance * spacing, crowded_cell);
     add_patches<ConcurrencyTag>(samples.samples, c, scale, points.size());
   }
 
