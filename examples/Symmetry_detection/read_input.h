@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <new>
+#include <numeric>
 #include <system_error>
 #include <cmath>
 #include <cstdio>
@@ -102,10 +103,32 @@ inline void check_extent(const std::string& path, const Mesh& mesh, const Point_
   }
 }
 
+// Drops the points at a position held by an earlier point, and says how
+// many: CGAL's k-d trees (those of the normals' jet fits) grow a level per
+// copy of a point, and a scan with 200,000 copies of one point overflowed
+// the stack. The library's own trees hold each position once.
+inline void drop_repeated_points(Point_set& points, const std::string& path, bool quiet)
+{
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return points[a].first < points[b].first; });
+  std::vector<char> repeated(points.size(), 0);
+  for(std::size_t r = 1; r < order.size(); ++r)
+    repeated[order[r]] = points[order[r]].first == points[order[r - 1]].first;
+  std::size_t kept = 0;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(!repeated[i])
+      points[kept++] = points[i];
+  if(!quiet && kept < points.size())
+    std::fprintf(stderr, "detect_symmetries: %zu repeated points of %s dropped\n", points.size() - kept, path.c_str());
+  points.resize(kept);
+}
+
 // A point set with normals; without normals in the file they are estimated
 // (jet fit on 18 neighbours) and oriented (minimum spanning tree on each part
 // of the set: a scan of several objects keeps them all), and the points left
-// unoriented are dropped, with a message.
+// unoriented are dropped, with a message; so are repeated points first.
 inline Point_set read_points(const std::string& path, bool quiet)
 {
   Point_set points;
@@ -129,6 +152,9 @@ inline Point_set read_points(const std::string& path, bool quiet)
     if(!quiet)
       std::fprintf(stderr, "detect_symmetries: %s has no normals for every point: estimating and orienting them\n",
                    path.c_str());
+    drop_repeated_points(points, path, quiet);
+    if(points.size() < 20)
+      input_error(path + " has too few distinct points (" + std::to_string(points.size()) + ")");
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(points, 18, np);
     const std::size_t read = points.size();
     points.erase(SD::orient_normals_per_component<CGAL::Parallel_if_available_tag>(points, 18, np), points.end());

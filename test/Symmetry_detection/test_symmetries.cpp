@@ -648,6 +648,23 @@ TEST(DetectSymmetries, PointSetOfSeparateCopiesWithEstimatedNormals)
   }
 }
 
+TEST(DetectSymmetries, OrientingNormalsCountsCopiesOfAPointOnce)
+{
+  // a torus scan, and the same with 100,000 copies of one of its points
+  // (with the normal of that point, either way): the scan's points are
+  // oriented as without the copies, and each copy as its point
+  const std::vector<Point_with_normal> scan = with_estimated_normals(sd_test::torus(2, 1, 48, 24));
+  std::vector<Point_with_normal> alone = scan, with_copies = scan;
+  ASSERT_TRUE(SD::orient_normals_per_component<Par>(alone, 18, scan_maps) == alone.end());
+  for(int k = 0; k < 100000; ++k)
+    with_copies.emplace_back(scan[5].first, k % 2 == 0 ? scan[5].second : -scan[5].second);
+  ASSERT_TRUE(SD::orient_normals_per_component<Par>(with_copies, 18, scan_maps) == with_copies.end());
+  for(std::size_t i = 0; i < scan.size(); ++i)
+    ASSERT_TRUE(with_copies[i] == alone[i]) << "point " << i;
+  for(std::size_t i = scan.size(); i < with_copies.size(); ++i)
+    ASSERT_TRUE(with_copies[i] == alone[5]) << "copy " << i;
+}
+
 TEST(DetectSymmetries, PointSetNeedsValidNormals)
 {
   typedef std::pair<sd_test::K::Point_3, sd_test::K::Vector_3> Point_with_normal;

@@ -4,6 +4,8 @@
 #ifndef CGAL_SYMMETRY_DETECTION_ORIENT_NORMALS_H
 #define CGAL_SYMMETRY_DETECTION_ORIENT_NORMALS_H
 
+#include <CGAL/Symmetry_detection/internal/distinct_positions.h>
+
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -14,9 +16,12 @@
 #include <CGAL/for_each.h>
 #include <CGAL/tags.h>
 
+#include <Eigen/Core>
+
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -248,6 +253,10 @@ dot products sum to a positive value. Components are taken in decreasing
 size along the strongest such links; separate objects keep their own
 orientation.
 
+Points at one position count once (CGAL's k-d trees, built recursively,
+grow a level per copy of a point): each copy of a point is oriented as the
+first one, its normal turned to agree with that point's.
+
 Like `CGAL::mst_orient_normals()`, it reorders the points so that the
 oriented ones come first and returns an iterator to the first point left
 unoriented (see the erase-remove idiom): normally none, since every point
@@ -284,20 +293,43 @@ typename PointRange::iterator orient_normals_per_component(PointRange& points, u
     return points.end();
   k = (std::max)(2u, k);
 
-  Set set;
+  // the first point at each position (see distinct_positions()): a copy
+  // of a point takes the orientation of its first
+  std::vector<Eigen::Vector3d> position(n), normal(n);
+  std::size_t i = 0;
   for(const auto& x : points) {
     const auto& p = get(point_map, x);
     const auto& v = get(normal_map, x);
-    set.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    set.normals.emplace_back(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+    position[i] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    normal[i++] = Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
   }
+  const std::vector<std::size_t> first = internal::first_of_equal_keys<3>(n, [&](std::size_t j) {
+    return std::array<double, 3>{{position[j].x(), position[j].y(), position[j].z()}};
+  });
+  Set set;
+  std::vector<std::size_t> slot(n);
+  for(std::size_t j = 0; j < n; ++j)
+    if(first[j] == j) {
+      slot[j] = set.points.size();
+      set.points.emplace_back(position[j].x(), position[j].y(), position[j].z());
+      set.normals.emplace_back(normal[j].x(), normal[j].y(), normal[j].z());
+    }
   set.build();
   std::size_t count = 0;
   std::vector<std::size_t> component = internal::knn_components<ConcurrencyTag>(set, k, count);
-  const std::vector<bool> oriented = internal::orient_each_component(set, component, count, k);
+  const std::vector<bool> oriented_set = internal::orient_each_component(set, component, count, k);
   std::vector<bool> flip(count, false);
   if(count > 1)
-    flip = internal::components_to_flip(internal::component_contacts<ConcurrencyTag>(set, component, oriented, k), count);
+    flip = internal::components_to_flip(internal::component_contacts<ConcurrencyTag>(set, component, oriented_set, k), count);
+  std::vector<bool> oriented(n);
+  std::vector<Set::Vector> oriented_normal(n);
+  for(std::size_t j = 0; j < n; ++j) {
+    const std::size_t s = slot[first[j]];
+    oriented[j] = oriented_set[s];
+    const Set::Vector reference = flip[component[s]] ? -set.normals[s] : set.normals[s];
+    const Set::Vector own(normal[j].x(), normal[j].y(), normal[j].z());
+    oriented_normal[j] = first[j] == j ? reference : own * reference < 0 ? -own : own;
+  }
 
   // write the normals back, the oriented points first (in their order)
   typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Value;
@@ -305,12 +337,11 @@ typename PointRange::iterator orient_normals_per_component(PointRange& points, u
   std::vector<Value> values(points.begin(), points.end());
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  const auto unoriented_begin = std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return oriented[i]; });
+  const auto unoriented_begin = std::stable_partition(order.begin(), order.end(), [&](std::size_t j) { return oriented[j]; });
   auto out = points.begin();
-  for(std::size_t i : order) {
-    *out = values[i];
-    const Set::Vector v = flip[component[i]] ? -set.normals[i] : set.normals[i];
-    put(normal_map, *out, Normal(v.x(), v.y(), v.z()));
+  for(std::size_t j : order) {
+    *out = values[j];
+    put(normal_map, *out, Normal(oriented_normal[j].x(), oriented_normal[j].y(), oriented_normal[j].z()));
     ++out;
   }
   return points.begin() + std::distance(order.begin(), unoriented_begin);
