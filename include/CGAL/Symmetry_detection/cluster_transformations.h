@@ -85,7 +85,11 @@ struct Vote_index
   typedef CGAL::Search_traits<double, Key, const double*, Construct_iterator, CGAL::Dimension_tag<4> > Traits;
   typedef CGAL::Kd_tree<Traits> Tree;
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
-  // a tree of keys; the votes of its entry k are ids[start[k]] to ids[start[k + 1]] (in vote order)
+  // A tree of keys, each the key of its vote (its id), or (`shared` set in
+  // its id) of the votes of shared key g = id - shared: ids[start[g]] to
+  // ids[start[g + 1]] (in vote order). A vote's own key reports it without
+  // looking further (through the groups, the mean shift took 20% longer).
+  static constexpr std::size_t shared = std::size_t(1) << (8 * sizeof(std::size_t) - 1);
   struct Level
   {
     std::unique_ptr<Tree> tree;
@@ -132,22 +136,21 @@ struct Vote_index
     // the tree's entries in vote order: a vote, or the first vote of a shared key
     Level level;
     std::vector<Key> entries;
-    std::vector<std::size_t> entry_of(keys.size());
+    std::vector<std::size_t> group(keys.size(), 0);
+    level.start.push_back(0);
     for(std::size_t i = 0; i < keys.size(); ++i)
-      if(copies[first[i]] <= shared_key || first[i] == i) {
-        entry_of[i] = entries.size();
-        entries.push_back(Key{keys[i].x, entries.size()});
-      } else {
-        entry_of[i] = entry_of[first[i]];
+      if(copies[first[i]] <= shared_key) {
+        entries.push_back(keys[i]);
+      } else if(first[i] == i) {
+        group[i] = level.start.size() - 1;
+        entries.push_back(Key{keys[i].x, shared + group[i]});
+        level.start.push_back(level.start.back() + copies[i]);
       }
-    level.start.assign(entries.size() + 1, 0);
-    for(std::size_t i = 0; i < keys.size(); ++i)
-      ++level.start[entry_of[i] + 1];
-    std::partial_sum(level.start.begin(), level.start.end(), level.start.begin());
-    level.ids.resize(keys.size());
+    level.ids.resize(level.start.back());
     std::vector<std::size_t> next(level.start.begin(), level.start.end() - 1);
     for(std::size_t i = 0; i < keys.size(); ++i)
-      level.ids[next[entry_of[i]]++] = keys[i].id;
+      if(copies[first[i]] > shared_key)
+        level.ids[next[group[first[i]]]++] = keys[i].id;
     level.tree = std::make_unique<Tree>(entries.begin(), entries.end());
     if(!entries.empty()) // (CGAL's build binds a reference to the first of no points: undefined)
       level.tree->build();
@@ -166,7 +169,12 @@ struct Vote_index
     const double r2 = radius * radius;
     std::size_t count = 0;
     const auto in_plus = [&](const Key& k) {
-      for(std::size_t j = at.start[k.id]; j < at.start[k.id + 1]; ++j, ++count)
+      if(k.id < shared) {
+        ++count;
+        f(k.id);
+        return;
+      }
+      for(std::size_t j = at.start[k.id - shared]; j < at.start[k.id - shared + 1]; ++j, ++count)
         f(at.ids[j]);
     };
     const auto in_minus = [&](const Key& k) {
